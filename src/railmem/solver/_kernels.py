@@ -1,0 +1,215 @@
+"""The compiled time loops. Each owns a whole run: combine, factor, solve, record, into preallocated arrays.
+
+They take plain arrays and scalars only (lowered by :mod:`railmem.solver.mem` and :mod:`railmem.solver.fem`)
+and allocate their workspace once, before the loop. Newmark's constants follow Eqs. 3.14-3.20:
+a0 = 1/(beta dt^2), a1 = gamma/(beta dt), a2 = 1/(beta dt), a3 = 1/(2 beta) - 1, a4 = gamma/beta - 1,
+a5 = dt (gamma/(2 beta) - 1).
+
+Status codes: 0 = reached the end time, 1 = halted, 2 = diverged (non-finite or runaway state).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from ..longitudinal.profiles import motion_at
+from ._banded import combine, factor, factor_solve, matvec_add, solve
+
+__all__ = ["mem_moving_loads", "fem_moving_loads", "hermite_n", "STATUS_END", "STATUS_HALTED", "STATUS_DIVERGED"]
+
+STATUS_END, STATUS_HALTED, STATUS_DIVERGED = 0, 1, 2
+#: a rail deflection beyond this [m] is a blow-up, not a response
+RUNAWAY_DEFLECTION = 1.0
+
+_OPTS = dict(cache=True, fastmath={"contract", "arcp", "reassoc", "nsz"}, nogil=True)
+
+
+@njit(**_OPTS)
+def hermite_n(xi, L, out):  # pragma: no cover - compiled
+    """Hermite shape functions N (4,) at local coordinate xi in [0, 1] of an element of length L [m]."""
+    x2 = xi * xi
+    x3 = x2 * xi
+    out[0] = 1.0 - 3.0 * x2 + 2.0 * x3
+    out[1] = L * (xi - 2.0 * x2 + x3)
+    out[2] = 3.0 * x2 - 2.0 * x3
+    out[3] = L * (x3 - x2)
+
+
+@njit(**_OPTS)
+def _newmark_vectors(z, zd, zdd, a0, a1, a2, a3, a4, a5, u, w):  # pragma: no cover - compiled
+    for i in range(z.size):
+        u[i] = a0 * z[i] + a2 * zd[i] + a3 * zdd[i]
+        w[i] = a1 * z[i] + a4 * zd[i] + a5 * zdd[i]
+
+
+@njit(**_OPTS)
+def _newmark_update(z, zd, zdd, znew, dt, gamma, a0, a2, a3):  # pragma: no cover - compiled
+    """Eqs. 3.14-3.15: new acceleration and velocity from the new displacement; state updated in place."""
+    bad = False
+    for i in range(z.size):
+        acc = a0 * (znew[i] - z[i]) - a2 * zd[i] - a3 * zdd[i]
+        zd[i] = zd[i] + dt * ((1.0 - gamma) * zdd[i] + gamma * acc)
+        zdd[i] = acc
+        z[i] = znew[i]
+        if not (abs(znew[i]) < RUNAWAY_DEFLECTION):
+            bad = True
+    return bad
+
+
+@njit(**_OPTS)
+def mem_moving_loads(
+    parts, beta, gamma, dt, piecewise, load_dof, load_n, load_f, table, t0, n_steps, rec_start, every, snap_steps,
+    z, zd, zdd, out_t, out_s, out_v, out_a, out_y, snaps,
+):  # pragma: no cover - compiled
+    """MEM time loop for point loads fixed in the moving frame, speed prescribed by ``table``.
+
+    parts: (7, 4, n, 2, 2) = M, C0, C1, K0, K1, K2, K3. load_dof: first DOF of each load's element;
+    load_n: (n_loads, 4) shape functions there; load_f: loads [N], positive downwards. ``piecewise``
+    drops the s'' term (Koh et al. 2003). Records every ``every`` steps into out_*, and the whole
+    deflection at the steps in ``snap_steps`` into ``snaps``. Returns (n_records, steps, status).
+    """
+    n = parts.shape[2]
+    ndof = 2 * n
+    a0 = 1.0 / (beta * dt * dt)
+    a1 = gamma / (beta * dt)
+    a2 = 1.0 / (beta * dt)
+    a3 = 1.0 / (2.0 * beta) - 1.0
+    a4 = gamma / beta - 1.0
+    a5 = dt * (gamma / (2.0 * beta) - 1.0)
+    M = parts[0]
+    C0 = parts[1]
+    C1 = parts[2]
+    stack = np.empty((4, 4, n, 2, 2))
+    stack[0] = parts[3] + a0 * parts[0] + a1 * parts[1]
+    stack[1] = parts[4] + a1 * parts[2]
+    stack[2] = parts[5]
+    stack[3] = parts[6]
+    coeffs = np.ones(4)
+    keff = np.empty((4, n, 2, 2))
+    fac = np.empty((3, n, 2, 2))
+    p = np.zeros(ndof)
+    for j in range(load_f.size):
+        for q in range(4):
+            p[load_dof[j] + q] -= load_f[j] * load_n[j, q]
+    rhs = np.empty(ndof)
+    znew = np.empty(ndof)
+    u = np.empty(ndof)
+    w = np.empty(ndof)
+    n_rec = 0
+    i_snap = 0
+    status = STATUS_END
+    step = 0
+    s, v, a = motion_at(table, t0)
+    while True:
+        t = t0 + step * dt
+        if step >= rec_start and (step - rec_start) % every == 0 and n_rec < out_t.size:
+            out_t[n_rec] = t
+            out_s[n_rec] = s
+            out_v[n_rec] = v
+            out_a[n_rec] = a
+            for j in range(load_f.size):
+                y = 0.0
+                for q in range(4):
+                    y += load_n[j, q] * z[load_dof[j] + q]
+                out_y[j, n_rec] = y
+            n_rec += 1
+        while i_snap < snap_steps.size and snap_steps[i_snap] == step:
+            snaps[i_snap, :] = z
+            i_snap += 1
+        if step == n_steps or status != STATUS_END:
+            break
+        step += 1
+        s, v, a = motion_at(table, t0 + step * dt)
+        coeffs[1] = v
+        coeffs[2] = v * v
+        coeffs[3] = 0.0 if piecewise else a
+        combine(stack, coeffs, keff)
+        _newmark_vectors(z, zd, zdd, a0, a1, a2, a3, a4, a5, u, w)
+        for i in range(ndof):
+            rhs[i] = p[i]
+        matvec_add(M, u, rhs, 1.0)
+        matvec_add(C0, w, rhs, 1.0)
+        matvec_add(C1, w, rhs, v)
+        ok = factor_solve(keff, fac, rhs, znew)
+        if not ok or _newmark_update(z, zd, zdd, znew, dt, gamma, a0, a2, a3):
+            status = STATUS_DIVERGED
+    return n_rec, step, status
+
+
+@njit(**_OPTS)
+def fem_moving_loads(
+    parts, beta, gamma, dt, x0, h, load_r, load_f, table, t0, n_steps, rec_start, every, snap_steps,
+    z, zd, zdd, out_t, out_s, out_v, out_a, out_y, snaps, snap_s,
+):  # pragma: no cover - compiled
+    """Fixed-frame FEM time loop on a uniform mesh (first node x0 [m], element size h [m]).
+
+    The loads sit at x = s(t) + load_r and are spread on their element through the shape functions
+    (thesis section 3.6); the matrices are constant (parts at s' = s'' = 0) and factorised once.
+    """
+    n = parts.shape[2]
+    ndof = 2 * n
+    a0 = 1.0 / (beta * dt * dt)
+    a1 = gamma / (beta * dt)
+    a2 = 1.0 / (beta * dt)
+    a3 = 1.0 / (2.0 * beta) - 1.0
+    a4 = gamma / beta - 1.0
+    a5 = dt * (gamma / (2.0 * beta) - 1.0)
+    M = parts[0]
+    C0 = parts[1]
+    keff = parts[3] + a0 * parts[0] + a1 * parts[1]
+    fac = np.empty((3, n, 2, 2))
+    status = STATUS_END
+    if not factor(keff, fac):
+        return 0, 0, STATUS_DIVERGED
+    rhs = np.empty(ndof)
+    znew = np.empty(ndof)
+    u = np.empty(ndof)
+    w = np.empty(ndof)
+    nv = np.empty(4)
+    n_rec = 0
+    i_snap = 0
+    step = 0
+    n_el = n - 1
+    s, v, a = motion_at(table, t0)
+    while True:
+        t = t0 + step * dt
+        if step >= rec_start and (step - rec_start) % every == 0 and n_rec < out_t.size:
+            out_t[n_rec] = t
+            out_s[n_rec] = s
+            out_v[n_rec] = v
+            out_a[n_rec] = a
+            for j in range(load_f.size):
+                x = s + load_r[j]
+                e = min(max(int((x - x0) / h), 0), n_el - 1)
+                hermite_n((x - x0 - e * h) / h, h, nv)
+                y = 0.0
+                for q in range(4):
+                    y += nv[q] * z[2 * e + q]
+                out_y[j, n_rec] = y
+            n_rec += 1
+        while i_snap < snap_steps.size and snap_steps[i_snap] == step:
+            snaps[i_snap, :] = z
+            snap_s[i_snap] = s
+            i_snap += 1
+        if step == n_steps or status != STATUS_END:
+            break
+        step += 1
+        s, v, a = motion_at(table, t0 + step * dt)
+        _newmark_vectors(z, zd, zdd, a0, a1, a2, a3, a4, a5, u, w)
+        for i in range(ndof):
+            rhs[i] = 0.0
+        for j in range(load_f.size):
+            x = s + load_r[j]
+            e = int(np.floor((x - x0) / h))
+            if e < 0 or e >= n_el:
+                return n_rec, step, STATUS_DIVERGED  # a load left the FEM domain: pads too short
+            hermite_n((x - x0 - e * h) / h, h, nv)
+            for q in range(4):
+                rhs[2 * e + q] -= load_f[j] * nv[q]
+        matvec_add(M, u, rhs, 1.0)
+        matvec_add(C0, w, rhs, 1.0)
+        solve(keff, fac, rhs, znew)
+        if _newmark_update(z, zd, zdd, znew, dt, gamma, a0, a2, a3):
+            status = STATUS_DIVERGED
+    return n_rec, step, status
