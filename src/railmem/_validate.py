@@ -15,8 +15,18 @@ __all__ = ["ScenarioError", "check", "check_choice"]
 class ScenarioError(ValueError):
     """Bad input: a message naming the offending field, its value and what is allowed.
 
-    The command line prints it on one line and exits with code 2.
+    ``key`` is the field's name and ``detail`` the rest of the message, so that the scenario loader can
+    name the field by its full TOML path. The command line prints it on one line and exits with code 2.
     """
+
+    def __init__(self, message: str, *, key: str | None = None, detail: str | None = None) -> None:
+        super().__init__(message)
+        self.key = key
+        self.detail = detail
+
+
+def _fail(obj: Any, field: str, detail: str) -> ScenarioError:
+    return ScenarioError(f"{_name(obj, field)} {detail}", key=field, detail=detail)
 
 
 def _name(obj: Any, field: str) -> str:
@@ -43,16 +53,15 @@ def check(
         Naming the field, the value, the unit and the allowed range.
     """
     v = getattr(obj, field) if value is None and obj is not None else value
-    name = _name(obj, field)
     if v is None:
         if allow_none:
             return
-        raise ScenarioError(f"{name} is missing: a number is required")
+        raise _fail(obj, field, "is missing: a number is required")
     if isinstance(v, bool) or not isinstance(v, int | float):
-        raise ScenarioError(f"{name} = {v!r}: must be a number{f' [{unit}]' if unit else ''}")
+        raise _fail(obj, field, f"= {v!r}: must be a number{f' [{unit}]' if unit else ''}")
     u = f" {unit}" if unit else ""
     if not math.isfinite(v):
-        raise ScenarioError(f"{name} = {v}{u}: must be finite")
+        raise _fail(obj, field, f"= {v}{u}: must be finite")
     bounds = []
     if gt is not None:
         bounds.append(f"> {gt:g}")
@@ -69,7 +78,7 @@ def check(
         and (le is None or v <= le)
     )
     if not ok:
-        raise ScenarioError(f"{name} = {v:g}{u}: must be {' and '.join(bounds)}")
+        raise _fail(obj, field, f"= {v:g}{u}: must be {' and '.join(bounds)}")
 
 
 def check_choice(obj: Any, field: str, choices: tuple[str, ...]) -> None:
@@ -77,4 +86,4 @@ def check_choice(obj: Any, field: str, choices: tuple[str, ...]) -> None:
     v = getattr(obj, field)
     if not isinstance(v, str) or v not in choices:
         allowed = ", ".join(repr(c) for c in choices)
-        raise ScenarioError(f"{_name(obj, field)} = {v!r}: must be one of {allowed}")
+        raise _fail(obj, field, f"= {v!r}: must be one of {allowed}")

@@ -46,11 +46,13 @@ def three_phase(max_speed: float, acceleration: float, t1: float, t2: float, t3:
     )
 
 
-def phase_table(initial_speed: float, phases: tuple[Phase, ...], t_start: float = 0.0) -> np.ndarray:
-    """Rows (t_start, s_start, v_start, a) of the profile starting at time ``t_start`` [s], s = 0."""
+def phase_table(
+    initial_speed: float, phases: tuple[Phase, ...], t_start: float = 0.0, s_start: float = 0.0
+) -> np.ndarray:
+    """Rows (t_start, s_start, v_start, a) of the profile starting at time ``t_start`` [s] at ``s_start`` [m]."""
     check(None, "motion.initial_speed", value=initial_speed, unit="m/s", ge=0.0)
     rows = []
-    t, s, v = t_start, 0.0, initial_speed
+    t, s, v = t_start, s_start, initial_speed
     for ph in phases:
         a = ph.acceleration
         if v == 0.0 and a < 0.0:

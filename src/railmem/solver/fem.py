@@ -20,7 +20,16 @@ from ..track.parts import assemble, assemble_parts, constrain
 from . import _kernels
 from ._banded import factor_solve, matvec_add, new_factors
 from .history import History
-from .mem import _STATUS, TimeGrid, end_constraints, initial_acceleration, load_vector, sample, stack_parts, steady_state
+from .mem import (
+    _STATUS,
+    TimeGrid,
+    end_constraints,
+    initial_acceleration,
+    load_vector,
+    sample,
+    stack_parts,
+    steady_state,
+)
 
 __all__ = ["fem_mesh", "run_fem_moving_loads"]
 

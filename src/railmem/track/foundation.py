@@ -107,18 +107,17 @@ class Track:
         check(self, "internal_damping", unit="s", ge=0.0, allow_none=True)
         direct = self._direct_given()
         if direct and self.damping_ratio is not None:
-            raise ScenarioError(
-                "Track.damping_ratio is given together with viscous_damping/shear_damping/internal_damping: "
-                "give either the damping ratio or the coefficients"
-            )
+            detail = ("is given together with viscous_damping/shear_damping/internal_damping: "
+                      "give either the damping ratio or the coefficients")
+            raise ScenarioError(f"Track.damping_ratio {detail}", key="damping_ratio", detail=detail)
         f = self.rayleigh_frequencies_hz
         if f is not None:
-            if len(f) != 2:
-                raise ScenarioError(f"Track.rayleigh_frequencies_hz = {f!r}: must be two frequencies [Hz]")
             for i, fi in enumerate(f):
-                check(None, f"Track.rayleigh_frequencies_hz[{i}]", value=fi, unit="Hz", gt=0.0)
-            if not f[0] < f[1]:
-                raise ScenarioError(f"Track.rayleigh_frequencies_hz = {f!r}: must be increasing, f1 < f2")
+                check(None, f"rayleigh_frequencies_hz[{i}]", value=fi, unit="Hz", gt=0.0, le=1.0e5)
+            if len(f) != 2 or not f[0] < f[1]:
+                detail = f"= {list(f)!r}: must be two increasing frequencies f1 < f2 [Hz]"
+                raise ScenarioError(f"Track.rayleigh_frequencies_hz {detail}", key="rayleigh_frequencies_hz",
+                                    detail=detail)
 
     def _direct_given(self) -> bool:
         return any(v is not None for v in (self.viscous_damping, self.shear_damping, self.internal_damping))

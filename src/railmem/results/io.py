@@ -1,0 +1,56 @@
+"""Writing results: the one place files are written, always atomically (temporary file, then rename)."""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+from .result import Result
+
+__all__ = ["write_result", "atomic_write_text", "atomic_write_dataset"]
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` through a temporary file in the same folder and an atomic rename."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def atomic_write_dataset(path: Path, ds: Any) -> None:
+    """Write an xarray Dataset as compressed NetCDF-4 (netCDF4), atomically."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    try:
+        enc = {v: {"zlib": True, "complevel": 4} for v in ds.data_vars if ds[v].size > 0}
+        ds.to_netcdf(tmp, engine="netcdf4", encoding=enc)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def summary_json(summary: dict[str, Any]) -> str:
+    return json.dumps(summary, indent=2, allow_nan=False) + "\n"
+
+
+def write_result(result: Result, out: str | Path) -> Path:
+    """Write ``out/result.nc`` and ``out/summary.json`` (each atomically); returns the folder."""
+    out = Path(out)
+    atomic_write_dataset(out / "result.nc", result.dataset)
+    atomic_write_text(out / "summary.json", summary_json(result.summary))
+    return out
