@@ -14,7 +14,8 @@ import numpy as np
 from numba import njit
 
 from ..longitudinal.profiles import motion_at
-from ._banded import combine, factor, factor_solve, matvec_add, solve
+from ._banded import factor, matvec_add, solve
+from ._track import N_FAC, factor_solve_step
 
 __all__ = ["mem_moving_loads", "fem_moving_loads", "hermite_n", "STATUS_END", "STATUS_HALTED", "STATUS_DIVERGED"]
 
@@ -59,17 +60,18 @@ def _newmark_update(z, zd, zdd, znew, dt, gamma, a0, a2, a3):  # pragma: no cove
 
 @njit(**_OPTS)
 def mem_moving_loads(
-    parts, beta, gamma, dt, piecewise, load_dof, load_n, load_f, table, t0, n_steps, rec_start, every, snap_steps,
+    pk, beta, gamma, dt, load_dof, load_n, load_f, table, t0, n_steps, rec_start, every, snap_steps,
     z, zd, zdd, out_t, out_s, out_v, out_a, out_y, snaps,
 ):  # pragma: no cover - compiled
     """MEM time loop for point loads fixed in the moving frame, speed prescribed by ``table``.
 
-    parts: (7, 4, n, 2, 2) = M, C0, C1, K0, K1, K2, K3. load_dof: first DOF of each load's element;
-    load_n: (n_loads, 4) shape functions there; load_f: loads [N], positive downwards. ``piecewise``
-    drops the s'' term (Koh et al. 2003). Records every ``every`` steps into out_*, and the whole
-    deflection at the steps in ``snap_steps`` into ``snaps``. Returns (n_records, steps, status).
+    pk: the packed parts (_track.pack_parts) for this dt. load_dof: first DOF of each load's element;
+    load_n: (n_loads, 4) shape functions there; load_f: loads [N], positive downwards.
+    Step 0 is the initial state at time t0 [s]; from step ``rec_start`` on, every ``every``-th
+    step is recorded into out_*, and the whole deflection at the steps in ``snap_steps`` into ``snaps``.
+    Returns (n_records, last step, status).
     """
-    n = parts.shape[2]
+    n = pk.shape[0]
     ndof = 2 * n
     a0 = 1.0 / (beta * dt * dt)
     a1 = gamma / (beta * dt)
@@ -77,25 +79,13 @@ def mem_moving_loads(
     a3 = 1.0 / (2.0 * beta) - 1.0
     a4 = gamma / beta - 1.0
     a5 = dt * (gamma / (2.0 * beta) - 1.0)
-    M = parts[0]
-    C0 = parts[1]
-    C1 = parts[2]
-    stack = np.empty((4, 4, n, 2, 2))
-    stack[0] = parts[3] + a0 * parts[0] + a1 * parts[1]
-    stack[1] = parts[4] + a1 * parts[2]
-    stack[2] = parts[5]
-    stack[3] = parts[6]
-    coeffs = np.ones(4)
-    keff = np.empty((4, n, 2, 2))
-    fac = np.empty((3, n, 2, 2))
+    fac = np.zeros((n, N_FAC))
+    h = np.zeros(ndof)
     p = np.zeros(ndof)
     for j in range(load_f.size):
         for q in range(4):
             p[load_dof[j] + q] -= load_f[j] * load_n[j, q]
-    rhs = np.empty(ndof)
     znew = np.empty(ndof)
-    u = np.empty(ndof)
-    w = np.empty(ndof)
     n_rec = 0
     i_snap = 0
     status = STATUS_END
@@ -121,17 +111,7 @@ def mem_moving_loads(
             break
         step += 1
         s, v, a = motion_at(table, t0 + step * dt)
-        coeffs[1] = v
-        coeffs[2] = v * v
-        coeffs[3] = 0.0 if piecewise else a
-        combine(stack, coeffs, keff)
-        _newmark_vectors(z, zd, zdd, a0, a1, a2, a3, a4, a5, u, w)
-        for i in range(ndof):
-            rhs[i] = p[i]
-        matvec_add(M, u, rhs, 1.0)
-        matvec_add(C0, w, rhs, 1.0)
-        matvec_add(C1, w, rhs, v)
-        ok = factor_solve(keff, fac, rhs, znew)
+        ok = factor_solve_step(pk, v, a, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, znew)
         if not ok or _newmark_update(z, zd, zdd, znew, dt, gamma, a0, a2, a3):
             status = STATUS_DIVERGED
     return n_rec, step, status

@@ -22,6 +22,7 @@ from ._banded import factor_solve, matvec_add, new_factors
 from .history import History
 from .mem import (
     _STATUS,
+    _WARM,
     TimeGrid,
     end_constraints,
     initial_acceleration,
@@ -65,6 +66,12 @@ def run_fem_moving_loads(
     from .newmark import Newmark
 
     newmark = newmark or Newmark()
+    if "fem_moving_loads" not in _WARM:
+        _WARM.add("fem_moving_loads")
+        tiny = Mesh(np.linspace(-2.0, 2.0, 5))
+        run_fem_moving_loads(track, tiny, forces=np.array([1.0]), offsets=np.array([0.0]), table=table,
+                             grid=TimeGrid.build(dt=grid.dt, settle=0.0, duration=grid.dt, every=1, snapshot_times=[]),
+                             r_out=np.array([0.0]), newmark=newmark, end_condition="free")
     wall0 = _time.perf_counter()
     h = float(mesh.lengths[0])
     forces = np.asarray(forces, dtype=float)

@@ -13,6 +13,7 @@ from ..track.mesh import Mesh
 from ..track.parts import Parts, assemble_parts, constrain
 from . import _kernels
 from ._banded import factor_solve, matvec_add, new_factors
+from ._track import pack_parts
 from .history import History, Status
 from .newmark import Newmark
 
@@ -98,6 +99,11 @@ def sample(mesh: Mesh, z: np.ndarray, r: np.ndarray) -> np.ndarray:
     return np.einsum("...pq,pq->...p", z[..., idx], N)
 
 
+_WARM: set[str] = set()
+
+
+
+
 def run_mem_moving_loads(
     track: TrackConstants,
     mesh: Mesh,
@@ -112,9 +118,16 @@ def run_mem_moving_loads(
     upwind_jumps: bool = True,
 ) -> History:
     """Point loads ``forces`` [N, down] at ``offsets`` [m] in the moving frame, speed from ``table``."""
+    if "mem_moving_loads" not in _WARM:
+        _WARM.add("mem_moving_loads")
+        tiny = Mesh(np.array([-1.0, 0.0, 1.0]))
+        run_mem_moving_loads(track, tiny, forces=np.array([1.0]), offsets=np.array([0.0]), table=table,
+                             grid=TimeGrid.build(dt=grid.dt, settle=0.0, duration=grid.dt, every=1,
+                                                 snapshot_times=[0.0]), end_condition="free")
     wall0 = _time.perf_counter()
     parts = constrain(assemble_parts(mesh, track, upwind_jumps=upwind_jumps), end_constraints(mesh, end_condition))
-    P = stack_parts(parts)
+    a0n, a1n = newmark.constants(grid.dt)[:2]
+    pk = pack_parts(stack_parts(parts), a0n, a1n, piecewise=piecewise)
     forces = np.asarray(forces, dtype=float)
     offsets = np.asarray(offsets, dtype=float)
     e, xi = mesh.locate(offsets)
@@ -131,7 +144,7 @@ def run_mem_moving_loads(
     snap_steps = grid.snapshot_steps()
     snaps = np.zeros((snap_steps.size, mesh.n_dof))
     n_rec, steps, status = _kernels.mem_moving_loads(
-        P, newmark.beta, newmark.gamma, grid.dt, piecewise, load_dof, load_n, forces, table, grid.t0,
+        pk, newmark.beta, newmark.gamma, grid.dt, load_dof, load_n, forces, table, grid.t0,
         grid.n_steps, grid.rec_start, grid.every, snap_steps, z, zd, zdd,
         out["t"], out["s"], out["v"], out["a"], out_y, snaps,
     )
