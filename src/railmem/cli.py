@@ -50,7 +50,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
     out = write_result(result, args.out)
     _print_summary(result.summary, out)
     if result.status is Status.DIVERGED:
-        print("railmem: the simulation diverged; what was computed before is saved", file=sys.stderr)
+        reason = result.summary.get("stop_reason") or "the state became non-finite"
+        print(f"railmem: the simulation diverged ({reason}); what was computed before is saved", file=sys.stderr)
         return 1
     return 0
 

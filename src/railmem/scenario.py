@@ -141,6 +141,9 @@ class SolverSpec:
     settle_time : float [s] run first at the initial speed, results start after it (1.0).
     beta, gamma : float Newmark's parameters (1/4, 1/2: constant average acceleration).
     fem_pad : float     extra rail [m] at each end of the FEM domain beyond the moving domain's extents (0).
+    contact_tolerance : float  convergence of the contact forces within a step, relative to the static
+                        wheel load (1e-8).
+    max_iterations : int  contact iterations allowed per step (200).
     """
 
     method: str = "mem"
@@ -152,9 +155,17 @@ class SolverSpec:
     beta: float = 0.25
     gamma: float = 0.5
     fem_pad: float = 0.0
+    contact_tolerance: float = 1.0e-8
+    max_iterations: int = 200
 
     def __post_init__(self) -> None:
         check_choice(self, "method", ("mem", "mem_piecewise", "fem"))
+        check(self, "contact_tolerance", gt=0.0, le=1.0e-2)
+        if isinstance(self.max_iterations, bool) or not isinstance(self.max_iterations, int) \
+                or not 1 <= self.max_iterations <= 10000:
+            raise ScenarioError(f"solver.max_iterations = {self.max_iterations!r}: must be a whole number from 1 to "
+                                "10000", key="max_iterations", detail=f"= {self.max_iterations!r}: must be a whole "
+                                "number from 1 to 10000")
         check_choice(self, "scheme", ("explicit", "implicit"))
         check(self, "time_step", unit="s", ge=1.0e-6, le=1.0e-2)
         if isinstance(self.end, str):

@@ -9,15 +9,17 @@ import numpy as np
 
 from ._validate import ScenarioError
 from .longitudinal.profiles import Phase, halt_time, phase_table
-from .results.metrics import max_deceleration
+from .results.metrics import daf, exciting_frequency, force_factor, loss_intervals, max_deceleration
 from .results.result import Result, to_dataset
 from .scenario import Scenario, _train_positions, scenario_to_toml
+from .solver.coupled import ContactLaw, run_coupled
 from .solver.fem import fem_mesh, run_fem_moving_loads
 from .solver.history import History
 from .solver.mem import TimeGrid, run_mem_moving_loads
 from .solver.newmark import Newmark
 from .track.mesh import Mesh, graded_mesh
 from .train.moving_load import MovingLoad
+from .train.railcar import Railcar
 
 __all__ = ["run", "moving_mesh", "Layout"]
 
@@ -73,54 +75,90 @@ def run(scenario: Scenario) -> Result:
 
     s = scenario
     cars = s.train.cars
-    if not all(isinstance(c, MovingLoad) for c in cars):
-        raise ScenarioError(
-            f"train.cars.0.model = {cars[0].model!r}: this version of railmem runs 'moving_load' trains; the "
-            "sprung mass and railcar models are being built (issues 3-5)", key="train.cars.0.model")
+    car = cars[0]
+    if isinstance(car, Railcar):
+        raise ScenarioError("train.cars.0.model = 'railcar': the 15-DOF railcar is being built (issue 4); this "
+                            "version runs 'moving_load' and 'sprung_mass' trains", key="train.cars.0.model")
     if s.motion.kind == "braking":
         raise ScenarioError("motion.kind = 'braking' needs railcars (issue 4)", key="motion.kind")
-    car = cars[0]
     table, duration = _profile(s)
     grid = TimeGrid.build(dt=s.solver.time_step, settle=s.solver.settle_time, duration=duration,
                           every=s.output.every, snapshot_times=[t for t in s.output.snapshot_times if t <= duration])
     mesh = moving_mesh(s)
     tc = s.track.constants()
     nm = Newmark(beta=s.solver.beta, gamma=s.solver.gamma)
-    forces, offsets = np.array(car.forces), np.array(car.positions)
-    if s.solver.method == "fem":
+    fem = s.solver.method == "fem"
+    if fem:
         lay = layout(s)
         fm = fem_mesh(table, grid, back=lay.back, front=lay.front, element_size=s.mesh.fine_size,
                       pad=s.solver.fem_pad)
-        h = run_fem_moving_loads(tc, fm, forces=forces, offsets=offsets, table=table, grid=grid, r_out=mesh.x,
-                                 newmark=nm, end_condition=s.mesh.end_condition)
+    if isinstance(car, MovingLoad):
+        forces, offsets = np.array(car.forces), np.array(car.positions)
+        if fem:
+            h = run_fem_moving_loads(tc, fm, forces=forces, offsets=offsets, table=table, grid=grid, r_out=mesh.x,
+                                     newmark=nm, end_condition=s.mesh.end_condition)
+        else:
+            h = run_mem_moving_loads(tc, mesh, forces=forces, offsets=offsets, table=table, grid=grid, newmark=nm,
+                                     piecewise=s.solver.method == "mem_piecewise",
+                                     end_condition=s.mesh.end_condition)
+        static = forces
+        wheel_car, wheel_pos = np.zeros(forces.size, dtype=int), np.arange(1, forces.size + 1)
+        is_train = False
     else:
-        h = run_mem_moving_loads(tc, mesh, forces=forces, offsets=offsets, table=table, grid=grid, newmark=nm,
-                                 piecewise=s.solver.method == "mem_piecewise", end_condition=s.mesh.end_condition)
+        train = car.system(r=0.0)
+        law = ContactLaw(s.contact.law, s.contact.K_H, s.contact.K_L)
+        irr = (s.irregularity.amplitude, s.irregularity.wavelength) if s.irregularity.active else (0.0, 1.0)
+        h = run_coupled(tc, fm if fem else mesh, train, law, table=table, grid=grid, irregularity=irr,
+                        scheme=s.solver.scheme, tol=s.solver.contact_tolerance, max_iter=s.solver.max_iterations,
+                        newmark=nm, method=s.solver.method, end_condition=s.mesh.end_condition,
+                        r_out=mesh.x if fem else None)
+        static = train.static_wheel_load
+        wheel_car, wheel_pos = train.wheel_car, train.wheel_position
+        is_train = True
     toml = scenario_to_toml(s)
-    n_w = forces.size
-    ds = to_dataset(h, wheel_car=np.zeros(n_w, dtype=int), wheel_position=np.arange(1, n_w + 1), n_cars=1,
-                    n_couplers=0, scenario_toml=toml, version=__version__)
-    return Result(dataset=ds, summary=_summary(h, forces), status=h.status, scenario_toml=toml)
+    ds = to_dataset(h, wheel_car=wheel_car, wheel_position=wheel_pos, n_cars=1, n_couplers=0, scenario_toml=toml,
+                    version=__version__)
+    if is_train:
+        ds["force_factor"] = (("wheel", "time"), force_factor(h.load_force, static),
+                              {"units": "1", "long_name": "force factor (F - W) / W; -1: contact lost"})
+        ds["train_displacement"] = (("train_dof", "time"), h.extra["train_dofs"],
+                                    {"units": "m", "long_name": "train DOFs (car body, bogie, wheel-set), up"})
+        ds = ds.assign_coords(train_dof=("train_dof", list(train.dof_body)))
+    return Result(dataset=ds, summary=_summary(h, static, s, is_train), status=h.status, scenario_toml=toml)
 
 
-def _summary(h: History, forces: np.ndarray) -> dict:
-    """summary.json for a moving-load run: fields about wheels and brakes that do not apply are null."""
-    wheels = [
-        {"car": 0, "position": i + 1, "static_load_N": float(f), "daf": None, "contact_lost": None,
-         "sliding_onset_s": None, "sliding_duration_s": None,
-         "max_rail_deflection_m": float(np.max(np.abs(h.rail_at_load[i]))) if h.time.size else None}
-        for i, f in enumerate(forces)
-    ]
-    return {
+def _summary(h: History, static: np.ndarray, s: Scenario, is_train: bool) -> dict:
+    """summary.json: fields that do not apply to the model are null."""
+    wheels = []
+    lost_any = False
+    dafs = []
+    for i, w in enumerate(static):
+        entry = {"car": 0, "position": i + 1, "static_load_N": float(w), "daf": None, "contact_lost": None,
+                 "sliding_onset_s": None, "sliding_duration_s": None,
+                 "max_rail_deflection_m": float(np.max(np.abs(h.rail_at_load[i]))) if h.time.size else None}
+        if is_train and h.time.size:
+            f = h.load_force[i]
+            intervals = loss_intervals(h.time, f)
+            entry.update({"daf": float(daf(f, w)), "contact_lost": bool(intervals), "max_contact_force_N":
+                          float(f.max()), "min_contact_force_N": float(f.min()),
+                          "contact_loss_intervals_s": [list(iv) for iv in intervals]})
+            lost_any |= bool(intervals)
+            dafs.append(entry["daf"])
+        wheels.append(entry)
+    fe = None
+    if is_train and s.irregularity.active:
+        fe = exciting_frequency(s.motion.initial_speed, s.irregularity.wavelength)
+    out = {
         "status": h.status.value,
         "method": h.method,
         "braking_time_s": None,
         "braking_distance_m": None,
         "max_deceleration_m_s2": max_deceleration(h.acceleration),
-        "daf_max": None,
-        "contact_lost": None,
+        "daf_max": max(dafs) if dafs else None,
+        "contact_lost": lost_any if is_train and h.time.size else None,
         "wheels": wheels,
         "couplers": [],
+        "exciting_frequency_hz": fe,
         "final_time_s": float(h.time[-1]) if h.time.size else 0.0,
         "final_speed_m_s": float(h.speed[0, -1]) if h.time.size else None,
         "travel_m": float(h.travel[0, -1]) if h.time.size else None,
@@ -129,3 +167,8 @@ def _summary(h: History, forces: np.ndarray) -> dict:
         "steps": h.steps,
         "wall_time_s": h.wall_time_s,
     }
+    if h.extra.get("stop_reason"):
+        out["stop_reason"] = h.extra["stop_reason"]
+    if "contact_iterations" in h.extra:
+        out["contact_iterations_per_step"] = h.extra["contact_iterations"] / max(h.steps, 1)
+    return out

@@ -14,8 +14,8 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["pack_parts", "new_workspace", "factor_solve_step", "factor_forward", "resolve", "N_PACK",
-           "N_FAC"]
+__all__ = ["pack_parts", "new_workspace", "factor_solve_step", "factor_forward", "factor_only", "history_rhs",
+           "resolve", "N_PACK", "N_FAC"]
 
 # offsets in a packed row: 12 = blocks k = 0, 1, 2 (sub, diag, super) x 4 entries; KV has 16 (with U2)
 _KB, _KV, _KV2, _KA, _M, _C0, _C1 = 0, 12, 28, 40, 52, 64, 76
@@ -201,6 +201,41 @@ def factor_forward(pk, v, a, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, x): 
         x[2 * i] = f0
         x[2 * i + 1] = f1
     return True
+
+
+@njit(**_OPTS)
+def history_rhs(pk, v, z, zd, zdd, a0, a2, a3, a1, a4, a5, h):  # pragma: no cover - compiled
+    """h = M (a0 z + a2 z' + a3 z'') + (C0 + v C1)(a1 z + a4 z' + a5 z''): the right-hand side of a step
+    whose matrix is factorised already (the fixed-frame FEM, v = 0)."""
+    n = pk.shape[0]
+    for i in range(n):
+        r = pk[i]
+        h0 = 0.0
+        h1 = 0.0
+        for k in range(3):
+            j = i + k - 1
+            if j < 0 or j >= n:
+                continue
+            u0 = a0 * z[2 * j] + a2 * zd[2 * j] + a3 * zdd[2 * j]
+            u1 = a0 * z[2 * j + 1] + a2 * zd[2 * j + 1] + a3 * zdd[2 * j + 1]
+            w0 = a1 * z[2 * j] + a4 * zd[2 * j] + a5 * zdd[2 * j]
+            w1 = a1 * z[2 * j + 1] + a4 * zd[2 * j + 1] + a5 * zdd[2 * j + 1]
+            o = 4 * k
+            h0 += (r[_M + o] * u0 + r[_M + o + 1] * u1 + (r[_C0 + o] + v * r[_C1 + o]) * w0
+                   + (r[_C0 + o + 1] + v * r[_C1 + o + 1]) * w1)
+            h1 += (r[_M + o + 2] * u0 + r[_M + o + 3] * u1 + (r[_C0 + o + 2] + v * r[_C1 + o + 2]) * w0
+                   + (r[_C0 + o + 3] + v * r[_C1 + o + 3]) * w1)
+        h[2 * i] = h0
+        h[2 * i + 1] = h1
+
+
+@njit(**_OPTS)
+def factor_only(pk, v, a, fac):  # pragma: no cover - compiled
+    """Factor K_eff(v, a) into ``fac`` (for a matrix that stays constant, as in the fixed-frame FEM)."""
+    n = pk.shape[0]
+    z = np.zeros(2 * n)
+    h = np.zeros(2 * n)
+    return factor_forward(pk, v, a, z, z, z, z, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, fac, h, h)
 
 
 @njit(**_OPTS)

@@ -82,13 +82,7 @@ def run_fem_moving_loads(
     s0, v0, a0 = motion_at(table, grid.t0)
     p = load_vector(mesh, s0 + offsets, forces)
     z = steady_state(parts, p, v0)
-    # fixed-frame velocity of the steady wave: y_t = -s' y_r, projected: M z' = -s' (∫N^T N_r) z
-    g = element_integrals(mesh.lengths)
-    G = constrain_rows(assemble(mesh, g.NN1), cons)
-    rhs = np.zeros_like(z)
-    matvec_add(G, z, rhs, -v0)
-    zd = np.zeros_like(z)
-    factor_solve(np.ascontiguousarray(parts.M), new_factors(mesh.n_nodes), rhs, zd)
+    zd = fixed_frame_velocity(parts, mesh, z, v0, end_condition)
     zdd = initial_acceleration(parts, p, z, zd, 0.0, 0.0)
     P = stack_parts(parts)
     nr = grid.n_records
@@ -113,6 +107,19 @@ def run_fem_moving_loads(
         status=_STATUS[status], steps=int(steps), wall_time_s=wall, method="fem", n_dof=mesh.n_dof,
         extra={"fem_x": mesh.x},
     )
+
+
+def fixed_frame_velocity(parts, mesh: Mesh, z: np.ndarray, speed: float, end_condition: str):
+    """The fixed-frame velocity of a deflection that is steady in a frame moving at ``speed`` [m/s]:
+    y_t = -s' y_r, L2-projected on the mesh: M z' = -s' ∫N^T N_r z."""
+    cons = end_constraints(mesh, end_condition)
+    g = element_integrals(mesh.lengths)
+    Gm = constrain_rows(assemble(mesh, g.NN1), cons)
+    rhs = np.zeros_like(z)
+    matvec_add(Gm, z, rhs, -speed)
+    zd = np.zeros_like(z)
+    factor_solve(np.ascontiguousarray(parts.M), new_factors(mesh.n_nodes), rhs, zd)
+    return zd
 
 
 def constrain_rows(B: np.ndarray, dofs: list[tuple[int, int]]) -> np.ndarray:

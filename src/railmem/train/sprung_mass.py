@@ -4,7 +4,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
+
 from .._validate import ScenarioError, check
+from ..units import G
+from .bodies import VerticalSystem
 
 __all__ = ["SprungMass"]
 
@@ -40,6 +44,37 @@ class SprungMass:
             check(self, f, unit="N/m", gt=0.0, le=1.0e10)
         for f in ("secondary_damping", "primary_damping"):
             check(self, f, unit="N s/m", ge=0.0, le=1.0e8)
+
+    @property
+    def total_mass(self) -> float:
+        """m1 + m2 + m3 [kg]."""
+        return self.car_body_mass + self.bogie_mass + self.wheelset_mass
+
+    @property
+    def static_wheel_load(self) -> float:
+        """(m1 + m2 + m3) g [N]: the static wheel load of the DAF (thesis section 4.6.1.1)."""
+        return self.total_mass * G
+
+    def with_wheel_load(self, wheel_load: float) -> SprungMass:
+        """The same train with the car-body mass set for a static wheel load W [N]: m1 = W/g - m2 - m3
+        (how the thesis varies the wheel load, Tables 4.4-4.5)."""
+        from dataclasses import replace
+
+        return replace(self, car_body_mass=wheel_load / G - self.bogie_mass - self.wheelset_mass)
+
+    def system(self, r: float = 0.0) -> VerticalSystem:
+        """Eqs. 2.1-2.3 as M u'' + C u' + K u = g + B F_c, u = (u1, u2, u3) upward [m], wheel at ``r`` [m]."""
+        m1, m2, m3 = self.car_body_mass, self.bogie_mass, self.wheelset_mass
+        k1, k2, c1, c2 = self.secondary_stiffness, self.primary_stiffness, self.secondary_damping, self.primary_damping
+        K = np.array([[k1, -k1, 0.0], [-k1, k1 + k2, -k2], [0.0, -k2, k2]])
+        C = np.array([[c1, -c1, 0.0], [-c1, c1 + c2, -c2], [0.0, -c2, c2]])
+        return VerticalSystem(
+            M=np.array([m1, m2, m3]), C=C, K=K, g=-G * np.array([m1, m2, m3]),
+            wheel_dof=np.array([2]), wheel_r=np.array([float(r)]),
+            static_wheel_load=np.array([self.static_wheel_load]),
+            dof_body=("car_body", "bogie", "wheelset"),
+            wheel_car=np.array([0]), wheel_position=np.array([1]),
+        )
 
     @classmethod
     def preset(cls, name: str) -> SprungMass:

@@ -1,0 +1,42 @@
+"""Compiled contact laws for the kernels (thesis Eqs. 2.4 and 2.8), with their derivatives.
+
+law 0: nonlinear Hertz F = K_H d^1.5; law 1: linearized Hertz F = K_L d; both zero in separation (d < 0).
+"""
+
+from __future__ import annotations
+
+import math
+
+from numba import njit
+
+__all__ = ["contact_force", "contact_stiffness", "irregularity_height", "HERTZ", "LINEAR_HERTZ"]
+
+HERTZ, LINEAR_HERTZ = 0, 1
+
+
+@njit(cache=True)
+def contact_force(law, K, d):  # pragma: no cover - compiled
+    """Normal contact force [N] for the indentation d [m] (Eq. 2.4 or 2.8); 0 when d < 0."""
+    if d <= 0.0:
+        return 0.0
+    if law == HERTZ:
+        return K * d * math.sqrt(d)
+    return K * d
+
+
+@njit(cache=True)
+def contact_stiffness(law, K, d):  # pragma: no cover - compiled
+    """dF/dd [N/m] at the indentation d [m]; 0 in separation."""
+    if d <= 0.0:
+        return 0.0
+    if law == HERTZ:
+        return 1.5 * K * math.sqrt(d)
+    return K
+
+
+@njit(cache=True)
+def irregularity_height(amplitude, wavelength, x):  # pragma: no cover - compiled
+    """y_t [m] = a_t sin(2 pi x / lambda_t) at the fixed-frame position x [m] (Eq. 2.7)."""
+    if amplitude == 0.0:
+        return 0.0
+    return amplitude * math.sin(2.0 * math.pi * x / wavelength)
