@@ -26,7 +26,30 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("--out", required=True, help="folder for result.nc and summary.json")
     r.add_argument("--set", dest="sets", action="append", default=[], metavar="KEY=VALUE",
                    help="override a scenario field by dotted path, e.g. motion.braking_torque=9e3")
+    m = sub.add_parser("modes", help="natural frequencies of the linearized train-track system (Eq. 4.8)")
+    m.add_argument("scenario", nargs="?", help="scenario TOML file")
+    m.add_argument("--json", action="store_true", help="print JSON")
+    m.add_argument("--max-frequency", type=float, default=100.0, help="highest frequency listed [Hz] (100)")
+    m.add_argument("--set", dest="sets", action="append", default=[], metavar="KEY=VALUE")
     return p
+
+
+def _cmd_modes(args: argparse.Namespace) -> int:
+    import json
+
+    from . import load_scenario
+    from .simulate import modes
+
+    if not args.max_frequency > 0:
+        raise ScenarioError(f"--max-frequency = {args.max_frequency:g} Hz: must be > 0")
+    result = {"modes": modes(load_scenario(args.scenario, args.sets), args.max_frequency)}
+    if args.json:
+        print(json.dumps(result, indent=2))
+    else:
+        print(f"  {'f [Hz]':>10}  {'damping':>8}  dominant")
+        for mo in result["modes"]:
+            print(f"  {mo['frequency_hz']:10.3f}  {mo['damping_ratio']:8.4f}  {mo['dominant_dof']}")
+    return 0
 
 
 def _print_summary(summary: dict, out: Path) -> None:
@@ -59,7 +82,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
 def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
-        return {"run": _cmd_run}[args.command](args)
+        return {"run": _cmd_run, "modes": _cmd_modes}[args.command](args)
     except ScenarioError as err:
         print(f"railmem: {err}", file=sys.stderr)
         return 2

@@ -21,7 +21,7 @@ from .track.mesh import Mesh, graded_mesh
 from .train.moving_load import MovingLoad
 from .train.railcar import Railcar
 
-__all__ = ["run", "moving_mesh", "Layout"]
+__all__ = ["run", "modes", "moving_mesh", "Layout"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -172,3 +172,29 @@ def _summary(h: History, static: np.ndarray, s: Scenario, is_train: bool) -> dic
     if "contact_iterations" in h.extra:
         out["contact_iterations_per_step"] = h.extra["contact_iterations"] / max(h.steps, 1)
     return out
+
+
+def modes(scenario: Scenario, max_frequency_hz: float = 100.0) -> list[dict]:
+    """Natural frequencies of the linearized train-track system at the initial speed (thesis Eq. 4.8)."""
+    from .solver.coupled import static_equilibrium
+    from .solver.mem import end_constraints
+    from .solver.modes import linearized_modes
+    from .track.parts import assemble_parts, constrain
+
+    s = scenario
+    car = s.train.cars[0]
+    if isinstance(car, Railcar):
+        raise ScenarioError("train.cars.0.model = 'railcar': modes of the 15-DOF railcar come with issue 4",
+                            key="train.cars.0.model")
+    mesh = moving_mesh(s)
+    cons = end_constraints(mesh, s.mesh.end_condition)
+    parts = constrain(assemble_parts(mesh, s.track.constants()), cons)
+    v0 = s.motion.initial_speed
+    if isinstance(car, MovingLoad):
+        return linearized_modes(parts, mesh, cons, None, np.empty(0), np.empty(0), v0, max_frequency_hz)
+    train = car.system(r=0.0)
+    law = ContactLaw(s.contact.law, s.contact.K_H, s.contact.K_L)
+    Kc = law.constants(train.static_wheel_load)
+    _, _, F = static_equilibrium(parts, mesh, train, law, Kc, train.wheel_r, v0)
+    kc = law.stiffness(Kc, law.indentation(Kc, F))
+    return linearized_modes(parts, mesh, cons, train, train.wheel_r, kc, v0, max_frequency_hz)

@@ -37,7 +37,8 @@ def test_initial_acceleration_satisfies_the_equation_of_motion(end):
     With clamped ends this fails with the current src: constrain() zeroes M's rows and columns at the
     fixed DOFs without a unit diagonal, so factor_solve(M) reports a singular pivot, the return value is
     ignored and z'' stays 0 (measured: |z''| = 0 against 8.2e-5 m/s^2 expected). Free ends: exact to
-    round-off (the residual is ~1e-12 of |M z''|); bound 1e-8.
+    round-off. The right side is a difference of ~1e3 N terms (P and K z) cancelling to 4.5e-4 N, so the
+    floor is the round-off of K z: measured residual 6.4e-11 N = 6e-14 |P|; bound 1e-10 |P|.
     """
     track = Track()
     mesh = graded_mesh(front=20.0, back=-30.0, fine_size=0.25, coarse_size=1.0, fine_from=-5.0, fine_to=5.0)
@@ -53,7 +54,7 @@ def test_initial_acceleration_satisfies_the_equation_of_motion(end):
     lhs = (M @ zdd)[free]
     rhs = (p - C @ zd - K @ z)[free]
     assert np.abs(rhs).max() > 0.0  # braking: the steady state at 70 m/s is not in equilibrium at s'' != 0
-    assert np.abs(lhs - rhs).max() < 1e-8 * np.abs(rhs).max()
+    assert np.abs(lhs - rhs).max() < 1e-10 * np.abs(p).max()
 
 
 # ----------------------------------------------------------------- order in dt
