@@ -89,8 +89,8 @@ def test_time_step_order_is_two(case, end):
     """Braking from the steady state at 70 m/s excites the rail (s'' switches on at t = 0): Fig. 3.2b
     (Table 3.1, 2 m/s^2, 0.25 s) and the heavy beam (10 m/s^2, 0.5 s, 120 m domain).
 
-    Measured slopes: 2.008 (Fig. 3.2b, free ends; per halving 2.00, 2.01, 2.01, 2.01; errors 4e-8 ...
-    6.4e-10, far above round-off), 2.002 (heavy). With clamped ends the current src gives 1.16 and
+    Measured slopes: 2.008 (Fig. 3.2b, free ends; per halving 2.00, 2.01, 2.01, 2.01; errors 1.7e-7 ...
+    6.4e-10 of the peak, far above round-off), 2.002 (heavy). With clamped ends the current src gives 1.16 and
     1.03: the run starts with z'' = 0 instead of the consistent z'' (see the test above), an O(dt)
     velocity error that average acceleration never damps. With that fixed (measured with a patched src)
     the clamped slopes are 2.008 and 2.002. Bound |slope - 2| < 0.15.
@@ -127,8 +127,9 @@ def test_element_size_order_is_four(speed):
     """Table 3.1 with the Rayleigh alpha and lambda but phi = 0 (see below), 70 and 300 m/s.
 
     Measured errors, h = 1 ... 0.0625 m: 70 m/s 2.4e-3, 1.6e-4, 1.0e-5, 6.5e-7, 4.0e-8 (per halving
-    3.51, 3.88, 3.97, 3.99, 4.00); 300 m/s 1.9e-3 ... 3.1e-8 (3.72, 3.95, 3.98, 3.99). Asserted: the
-    fitted slope from h = 0.5 m is 4 +- 0.2 and every halving from there gains > 3.7.
+    3.88, 3.97, 3.99, 4.00); 300 m/s 1.9e-3 ... 3.1e-8 (3.95, 3.98, 3.99, 4.00); fitted slope from
+    h = 0.5 m: 3.987 and 3.991. Asserted: that slope is 4 +- 0.2 and every halving from h = 0.5 m gains
+    > 3.7 (the reference is exact; the 50 m domain's truncation is ~1e-9, below the finest error).
 
     With phi != 0 (the Rayleigh phi = 2.1e-4 s of Table 3.1) the exact solution has a boundary layer of
     width phi s' behind the load (1.5 cm at 70 m/s): until h resolves it the error does not follow h^4

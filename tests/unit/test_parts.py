@@ -10,7 +10,9 @@ import pytest
 import scipy.linalg
 
 from railmem.solver._banded import combine, factor, factor_solve, matvec_add, new_factors
-from railmem.solver.mem import end_constraints
+from railmem.solver._track import factor_solve_step, new_workspace, pack_parts
+from railmem.solver.mem import end_constraints, stack_parts
+from railmem.solver.newmark import Newmark
 from railmem.track.foundation import Track, TrackConstants
 from railmem.track.hermite import element_integrals
 from railmem.track.mesh import Mesh, graded_mesh
@@ -363,6 +365,39 @@ def test_block_lu_agrees_with_pivoted_solvers(track_parts, name, end, frac, dt, 
     det_ratio = (1.0 / np.linalg.det(F[1])) / np.linalg.det(A[1])
     assert np.all(np.isfinite(det_ratio))
     assert det_ratio.min() > 0.02, det_ratio.min()
+
+
+@pytest.mark.parametrize("name", ["table3.1", "heavy"])
+@pytest.mark.parametrize("piecewise", [False, True])
+def test_fused_track_step_agrees_with_dense_newmark(track_parts, name, piecewise):
+    """The MEM hot path (_track.factor_solve_step on pack_parts) is one Newmark step:
+    K_eff(v, a) x = P + M (a0 z + a2 z' + a3 z'') + C(v) (a1 z + a4 z' + a5 z''), with the s'' part dropped
+    for the piecewise method. Dense reference with numpy; measured: history part 3.3e-16, solution
+    2.7e-14 relative (the conditioning of the test above); bound 1e-10. Keeping the s'' part in the
+    piecewise case would be off by ~ m |s''| / k = 6e-5 (Table 3.1) and fail.
+    """
+    tr, m, P = track_parts[name, "clamped"]
+    fixed = [2 * n + c for n, c in end_constraints(m, "clamped")]
+    rng = np.random.default_rng(11)
+    state = [rng.standard_normal(m.n_dof) * s for s in (1e-5, 1e-3, 1e-1)]
+    for x_ in state:
+        x_[fixed] = 0.0
+    p = rng.standard_normal(m.n_dof)
+    p[fixed] = 0.0
+    for dt in (1e-4, 1e-3):
+        a0, a1, a2, a3, a4, a5 = Newmark().constants(dt)
+        pk = pack_parts(stack_parts(P), a0, a1, piecewise=piecewise)
+        for frac in (0.0, 0.5, 0.9):
+            v, acc = frac * tr.critical_speed(), -10.0
+            M, C, K = (to_dense(X) for X in P.matrices(v, 0.0 if piecewise else acc))
+            z, zd, zdd = state
+            h_ref = M @ (a0 * z + a2 * zd + a3 * zdd) + C @ (a1 * z + a4 * zd + a5 * zdd)
+            x_ref = np.linalg.solve(K + a0 * M + a1 * C, p + h_ref)
+            fac, h = new_workspace(m.n_nodes)
+            x = np.zeros(m.n_dof)
+            assert factor_solve_step(pk, v, acc, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, x)
+            assert rel(h, h_ref) < 1e-10
+            assert rel(x, x_ref) < 1e-10
 
 
 def test_block_lu_reports_a_singular_pivot():

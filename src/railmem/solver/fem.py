@@ -14,9 +14,8 @@ import numpy as np
 
 from ..longitudinal.profiles import motion_at
 from ..track.foundation import TrackConstants
-from ..track.hermite import element_integrals
 from ..track.mesh import Mesh, uniform_mesh
-from ..track.parts import assemble, assemble_parts, constrain
+from ..track.parts import assemble_parts, constrain
 from . import _kernels
 from ._banded import factor_solve, matvec_add, new_factors
 from .history import History
@@ -109,16 +108,14 @@ def run_fem_moving_loads(
     )
 
 
-def fixed_frame_velocity(parts, mesh: Mesh, z: np.ndarray, speed: float, end_condition: str):
+def fixed_frame_velocity(parts, mesh: Mesh, z: np.ndarray, speed: float, end_condition: str) -> np.ndarray:
     """The fixed-frame velocity of a deflection that is steady in a frame moving at ``speed`` [m/s]:
-    y_t = -s' y_r, L2-projected on the mesh: M z' = -s' ∫N^T N_r z."""
-    cons = end_constraints(mesh, end_condition)
-    g = element_integrals(mesh.lengths)
-    Gm = constrain_rows(assemble(mesh, g.NN1), cons)
+    y_t = -s' y_r, L2-projected on the mesh: M z' = -s' m ∫N^T N_r z = (s'/2) C1 z (C1 = -2 m ∫N^T N_r)."""
     rhs = np.zeros_like(z)
-    matvec_add(Gm, z, rhs, -speed)
+    matvec_add(np.ascontiguousarray(parts.C1), z, rhs, 0.5 * speed)
     zd = np.zeros_like(z)
-    factor_solve(np.ascontiguousarray(parts.M), new_factors(mesh.n_nodes), rhs, zd)
+    if not factor_solve(np.ascontiguousarray(parts.M), new_factors(mesh.n_nodes), rhs, zd):
+        raise FloatingPointError("singular mass matrix in the FEM's initial velocity")
     return zd
 
 

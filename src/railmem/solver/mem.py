@@ -87,7 +87,8 @@ def initial_acceleration(parts: Parts, p: np.ndarray, z: np.ndarray, zd: np.ndar
     matvec_add(np.ascontiguousarray(C), zd, r, -1.0)
     matvec_add(np.ascontiguousarray(K), z, r, -1.0)
     zdd = np.zeros_like(r)
-    factor_solve(np.ascontiguousarray(M), new_factors(M.shape[1]), r, zdd)
+    if not factor_solve(np.ascontiguousarray(M), new_factors(M.shape[1]), r, zdd):
+        raise FloatingPointError("singular mass matrix in the initial acceleration")
     return zdd
 
 

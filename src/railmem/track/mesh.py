@@ -91,7 +91,9 @@ def graded_mesh(
     fine = np.linspace(a, b, n_fine + 1)
     ahead = _graded(b, front, h, coarse_size, growth)[1:] if front > b + 1e-12 else np.empty(0)
     behind = _graded(a, back, h, coarse_size, growth)[1:][::-1] if back < a - 1e-12 else np.empty(0)
-    return Mesh(np.concatenate((behind, fine, ahead)))
+    x = np.concatenate((behind, fine, ahead))
+    x[0], x[-1] = back, front  # exact ends (no round-off from the summed sizes)
+    return Mesh(x)
 
 
 def uniform_mesh(start: float, stop: float, size: float) -> Mesh:

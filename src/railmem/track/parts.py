@@ -108,7 +108,8 @@ def assemble_parts(
 
 
 def constrain(parts: Parts, dofs: list[tuple[int, int]]) -> Parts:
-    """Fix DOFs (node, component) to zero: their rows and columns vanish, K0 gets 1 on the diagonal."""
+    """Fix DOFs (node, component) to zero: their rows and columns vanish, M and K0 get 1 on the diagonal
+    (so that M stays invertible for the initial acceleration; the fixed DOFs stay exactly zero)."""
     out = {}
     for name in ("M", "C0", "C1", "K0", "K1", "K2", "K3"):
         B = getattr(parts, name).copy()
@@ -119,7 +120,7 @@ def constrain(parts: Parts, dofs: list[tuple[int, int]]) -> Parts:
                 row = node - (k - 1)
                 if 0 <= row < n:
                     B[k, row, :, c] = 0.0
-        if name == "K0":
+        if name in ("K0", "M"):
             for node, c in dofs:
                 B[1, node, c, c] = 1.0
         out[name] = B

@@ -4,7 +4,15 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+import numpy as np
+
 from .._validate import ScenarioError, check
+from ..units import G
+from .bodies import VerticalSystem
+
+#: names of the ten vertical DOFs of a railcar, in kernel order (bounce [m], pitch [rad], positive nose-down)
+RAILCAR_DOFS = ("car_body", "car_body_pitch", "front_bogie", "rear_bogie", "front_bogie_pitch",
+                "rear_bogie_pitch", "wheel_1", "wheel_2", "wheel_3", "wheel_4")
 
 __all__ = ["Railcar"]
 
@@ -63,6 +71,69 @@ class Railcar:
         """Positions [m] of wheels 1 (leading) to 4 (trailing) from the car body's centre, positive ahead."""
         l1, l2 = self.bogie_half_spacing, self.wheelbase_half
         return (l1 + l2, l1 - l2, -l1 + l2, -l1 - l2)
+
+    @property
+    def total_mass(self) -> float:
+        """m_c + 2 m_b + 4 m_w [kg]: the mass of Eq. 5.15 and of the running resistance."""
+        return self.car_body_mass + 2.0 * self.bogie_mass + 4.0 * self.wheel_mass
+
+    @property
+    def static_wheel_load(self) -> float:
+        """Static wheel load [N]: a quarter of the car's weight (the car is symmetric)."""
+        return self.total_mass * G / 4.0
+
+    def with_wheel_load(self, wheel_load: float) -> Railcar:
+        """The same car with the car-body mass set for a static wheel load W [N]: m_c = 4 W/g - 2 m_b - 4 m_w."""
+        return replace(self, car_body_mass=4.0 * wheel_load / G - 2.0 * self.bogie_mass - 4.0 * self.wheel_mass)
+
+    def system(self, x0: float = 0.0, car: int = 0) -> VerticalSystem:
+        """Eqs. 5.1-5.10 as M u'' + C u' + K u = g + B F_c (+ the longitudinal terms of :meth:`longitudinal_terms`).
+
+        u = (u_c, theta_c, u_bf, u_br, theta_bf, theta_br, u_w1..u_w4) (RAILCAR_DOFS), pitch positive nose-down
+        (the reading of the printed equations, docs/theory/railcar.md). K and C are built from the six
+        suspension units, each a spring of extension e = b . u: secondary u_c -/+ l1 theta_c - u_b,
+        primary u_b -/+ l2 theta_b - u_w. ``x0`` [m] is the car body's position in the moving frame.
+        """
+        l1, l2 = self.bogie_half_spacing, self.wheelbase_half
+        units = [  # (stiffness, damping, {dof: coefficient})
+            (self.secondary_stiffness, self.secondary_damping, {0: 1.0, 1: -l1, 2: -1.0}),
+            (self.secondary_stiffness, self.secondary_damping, {0: 1.0, 1: l1, 3: -1.0}),
+            (self.primary_stiffness, self.primary_damping, {2: 1.0, 4: -l2, 6: -1.0}),
+            (self.primary_stiffness, self.primary_damping, {2: 1.0, 4: l2, 7: -1.0}),
+            (self.primary_stiffness, self.primary_damping, {3: 1.0, 5: -l2, 8: -1.0}),
+            (self.primary_stiffness, self.primary_damping, {3: 1.0, 5: l2, 9: -1.0}),
+        ]
+        K = np.zeros((10, 10))
+        C = np.zeros((10, 10))
+        for k, c, coef in units:
+            b = np.zeros(10)
+            for i, v in coef.items():
+                b[i] = v
+            K += k * np.outer(b, b)
+            C += c * np.outer(b, b)
+        mc, mb, mw = self.car_body_mass, self.bogie_mass, self.wheel_mass
+        Jc, Jb = self.car_body_pitch_inertia, self.bogie_pitch_inertia
+        M = np.array([mc, Jc, mb, mb, Jb, Jb, mw, mw, mw, mw])
+        g = -G * np.array([mc, 0.0, mb, mb, 0.0, 0.0, mw, mw, mw, mw])
+        return VerticalSystem(
+            M=M, C=C, K=K, g=g, wheel_dof=np.arange(6, 10), wheel_r=x0 + np.array(self.wheel_offsets),
+            static_wheel_load=np.full(4, self.static_wheel_load), dof_body=RAILCAR_DOFS,
+            wheel_car=np.full(4, car), wheel_position=np.arange(1, 5),
+        )
+
+    def longitudinal_terms(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Coefficients (h_s, h_r, H_f) of the longitudinal terms on the right-hand side of Eqs. 5.2, 5.5, 5.6:
+        h_s s'' + h_r F_r + H_f f, with s'' [m/s^2], running resistance F_r [N], adhesion forces f (4,) [N]."""
+        h1, h2, h3 = self.h1, self.h2, self.h3
+        hs = np.zeros(10)
+        hr = np.zeros(10)
+        Hf = np.zeros((10, 4))
+        hs[1] = -self.car_body_mass * h1
+        hr[1] = -h1
+        hs[4] = hs[5] = 2.0 * self.wheel_mass * (h2 + h3) + self.bogie_mass * h2
+        Hf[4, 0] = Hf[4, 1] = h2 + h3
+        Hf[5, 2] = Hf[5, 3] = h2 + h3
+        return hs, hr, Hf
 
     @classmethod
     def preset(cls, name: str) -> Railcar:

@@ -40,3 +40,19 @@ def irregularity_height(amplitude, wavelength, x):  # pragma: no cover - compile
     if amplitude == 0.0:
         return 0.0
     return amplitude * math.sin(2.0 * math.pi * x / wavelength)
+
+
+@njit(cache=True)
+def polach_adhesion(F, V, w, kA, kS, mu0, A, B, kappa):  # pragma: no cover - compiled
+    """Polach's adhesion force [N] (Eqs. 5.20-5.23) at normal force F [N], train speed V [m/s] and slip
+    velocity w = s' - R theta' [m/s]; its sign follows the slip. kappa = G pi c11 a1 b1 / 4 [N^(1/3)] with
+    a1 b1 the contact ellipse's semi-axes product at 1 N, so that eps = kappa F^(-1/3) c_l / mu (Eq. 5.21)."""
+    if F <= 0.0 or w == 0.0:
+        return 0.0
+    aw = abs(w)
+    mu = mu0 * ((1.0 - A) * math.exp(-B * aw) + A)
+    cl = aw / max(V, 1.0e-6)
+    eps = kappa * cl / (mu * F ** (1.0 / 3.0))
+    ke = kA * eps
+    f = 2.0 * mu * F / math.pi * (ke / (1.0 + ke * ke) + math.atan(kS * eps))
+    return f if w > 0.0 else -f
