@@ -19,6 +19,7 @@ import tomli_w
 
 from ._validate import ScenarioError, check, check_choice
 from .longitudinal.profiles import Phase
+from .longitudinal.resistance import Resistance
 from .track.foundation import Track
 from .train.couplers import Coupler
 from .train.moving_load import MovingLoad
@@ -144,6 +145,12 @@ class SolverSpec:
     contact_tolerance : float  convergence of the contact forces within a step, relative to the static
                         wheel load (1e-8).
     max_iterations : int  contact iterations allowed per step (200).
+    passes : int        railcars: solves of each step, 1 = the longitudinal forces and s'' lagged one step in
+                        the vertical and track equations, 2 = the step repeated with the values just found.
+    refresh : int       railcars, implicit scheme: steps between refreshes of the rail receptances (20).
+    max_duration : float  a braking run that has not halted after this time [s] stops as diverged (2000).
+    irregularity_ramp : float  the irregularity grows smoothly from 0 over this time [s] at the start of the
+                        settling phase (0.5; capped at half the settling time; 0 = on from the first step).
     """
 
     method: str = "mem"
@@ -157,10 +164,21 @@ class SolverSpec:
     fem_pad: float = 0.0
     contact_tolerance: float = 1.0e-8
     max_iterations: int = 200
+    passes: int = 1
+    refresh: int = 20
+    max_duration: float = 2000.0
+    irregularity_ramp: float = 0.5
 
     def __post_init__(self) -> None:
         check_choice(self, "method", ("mem", "mem_piecewise", "fem"))
         check(self, "contact_tolerance", gt=0.0, le=1.0e-2)
+        check(self, "max_duration", unit="s", gt=0.0, le=1.0e5)
+        check(self, "irregularity_ramp", unit="s", ge=0.0, le=100.0)
+        for name, hi in (("passes", 5), ("refresh", 100000)):
+            v = getattr(self, name)
+            if isinstance(v, bool) or not isinstance(v, int) or not 1 <= v <= hi:
+                raise ScenarioError(f"solver.{name} = {v!r}: must be a whole number from 1 to {hi}", key=name,
+                                    detail=f"= {v!r}: must be a whole number from 1 to {hi}")
         if isinstance(self.max_iterations, bool) or not isinstance(self.max_iterations, int) \
                 or not 1 <= self.max_iterations <= 10000:
             raise ScenarioError(f"solver.max_iterations = {self.max_iterations!r}: must be a whole number from 1 to "
@@ -196,7 +214,7 @@ class OutputSpec:
 
 @dataclass(frozen=True, slots=True, kw_only=True)
 class Scenario:
-    """One run: track, irregularity, mesh, train, contact, adhesion, motion, solver, output."""
+    """One run: track, irregularity, mesh, train, contact, adhesion, motion, resistance, solver, output."""
 
     title: str = ""
     track: Track = field(default_factory=Track)
@@ -206,6 +224,7 @@ class Scenario:
     contact: Contact = field(default_factory=Contact)
     adhesion: Adhesion = field(default_factory=Adhesion)
     motion: Motion = field(default_factory=Motion)
+    resistance: Resistance = field(default_factory=Resistance)
     solver: SolverSpec = field(default_factory=SolverSpec)
     output: OutputSpec = field(default_factory=OutputSpec)
 
@@ -265,7 +284,7 @@ def _train_positions(s: Scenario) -> list[float]:
 
 _SECTIONS = {
     "track": Track, "irregularity": Irregularity, "mesh": MeshSpec, "contact": Contact, "adhesion": Adhesion,
-    "motion": Motion, "solver": SolverSpec, "output": OutputSpec,
+    "motion": Motion, "resistance": Resistance, "solver": SolverSpec, "output": OutputSpec,
 }
 
 

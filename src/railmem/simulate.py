@@ -17,9 +17,12 @@ from .solver.fem import fem_mesh, run_fem_moving_loads
 from .solver.history import History
 from .solver.mem import TimeGrid, run_mem_moving_loads
 from .solver.newmark import Newmark
-from .track.mesh import Mesh, graded_mesh
+from .solver.railcar import TrainArrays, combine_systems, run_railcars
+from .track.mesh import Mesh, graded_mesh, uniform_mesh
 from .train.moving_load import MovingLoad
 from .train.railcar import Railcar
+from .wheelrail.ellipse import contact_ellipse
+from .wheelrail.kalker import c11
 
 __all__ = ["run", "modes", "moving_mesh", "Layout"]
 
@@ -69,18 +72,18 @@ def _profile(s: Scenario) -> tuple[np.ndarray, float]:
     return table, duration
 
 
-def run(scenario: Scenario) -> Result:
-    """Run one scenario and return its Result (histories, metrics, status)."""
+def run(scenario: Scenario, progress=None) -> Result:
+    """Run one scenario and return its Result (histories, metrics, status).
+
+    ``progress``: optional callable ``progress(t [s], speed [m/s])`` called now and then during long runs.
+    """
     from . import __version__
 
     s = scenario
     cars = s.train.cars
     car = cars[0]
     if isinstance(car, Railcar):
-        raise ScenarioError("train.cars.0.model = 'railcar': the 15-DOF railcar is being built (issue 4); this "
-                            "version runs 'moving_load' and 'sprung_mass' trains", key="train.cars.0.model")
-    if s.motion.kind == "braking":
-        raise ScenarioError("motion.kind = 'braking' needs railcars (issue 4)", key="motion.kind")
+        return _run_railcars(s, progress)
     table, duration = _profile(s)
     grid = TimeGrid.build(dt=s.solver.time_step, settle=s.solver.settle_time, duration=duration,
                           every=s.output.every, snapshot_times=[t for t in s.output.snapshot_times if t <= duration])
@@ -109,6 +112,7 @@ def run(scenario: Scenario) -> Result:
         law = ContactLaw(s.contact.law, s.contact.K_H, s.contact.K_L)
         irr = (s.irregularity.amplitude, s.irregularity.wavelength) if s.irregularity.active else (0.0, 1.0)
         h = run_coupled(tc, fm if fem else mesh, train, law, table=table, grid=grid, irregularity=irr,
+                        irregularity_ramp=min(s.solver.irregularity_ramp, 0.5 * s.solver.settle_time),
                         scheme=s.solver.scheme, tol=s.solver.contact_tolerance, max_iter=s.solver.max_iterations,
                         newmark=nm, method=s.solver.method, end_condition=s.mesh.end_condition,
                         r_out=mesh.x if fem else None)
@@ -198,3 +202,166 @@ def modes(scenario: Scenario, max_frequency_hz: float = 100.0) -> list[dict]:
     _, _, F = static_equilibrium(parts, mesh, train, law, Kc, train.wheel_r, v0)
     kc = law.stiffness(Kc, law.indentation(Kc, F))
     return linearized_modes(parts, mesh, cons, train, train.wheel_r, kc, v0, max_frequency_hz)
+
+
+# ------------------------------------------------------------------------------------------ railcars
+
+#: Table 6.1 (Chou et al. 2007): stiffness [N/m], damping [N s/m], gap [m]; locomotive - first car, then others
+COUPLER_TABLE_6_1 = ((0.605e8, 0.605e6, 0.04), (0.245e8, 0.245e6, 0.04))
+
+
+def train_arrays(s: Scenario) -> TrainArrays:
+    """Lower the scenario's railcars to the kernel's arrays (positions from the leading car's centre)."""
+    cars = s.train.cars
+    x0 = np.concatenate(([0.0], -np.cumsum([c.car_length for c in cars[:-1]])))
+    systems = tuple(c.system(x0=float(x), car=i) for i, (c, x) in enumerate(zip(cars, x0, strict=True)))
+    terms = [c.longitudinal_terms() for c in cars]
+    nc = len(cars)
+    braking = s.motion.kind == "braking"
+    braked = range(nc) if s.motion.braked_cars == "all" else set(s.motion.braked_cars)
+    ct = s.contact
+    a1, b1 = contact_ellipse(1.0, ct.wheel_radius, ct.rail_head_radius, ct.youngs_modulus, ct.poisson_ratio)
+    kappa = s.adhesion.shear_modulus * math.pi * c11(a1, b1, ct.poisson_ratio) * a1 * b1 / 4.0
+    adh = s.adhesion.coefficients()
+    if s.train.couplers:
+        cpl = np.array([[c.stiffness, c.damping, c.gap] for c in s.train.couplers])
+    else:
+        cpl = np.array([COUPLER_TABLE_6_1[0 if i == 0 else 1] for i in range(nc - 1)]).reshape(-1, 3)
+    return TrainArrays(
+        systems=systems, hs=np.stack([t[0] for t in terms]), hr=np.stack([t[1] for t in terms]),
+        Hf=np.stack([t[2] for t in terms]), hc=np.zeros((nc, 10)),
+        mass=np.array([c.total_mass for c in cars]), wheel_radius=np.full(4 * nc, ct.wheel_radius),
+        wheel_inertia=np.repeat([c.wheel_inertia for c in cars], 4),
+        brake_torque=np.array([s.motion.braking_torque if braking and i in braked else 0.0
+                               for i in range(nc) for _ in range(4)]),
+        kappa=np.full(4 * nc, kappa), adhesion=np.array([adh[k] for k in ("k_A", "k_S", "mu_0", "A", "B")]),
+        resistance=np.array(s.resistance.coefficients()), couplers=cpl,
+    )
+
+
+def _run_railcars(s: Scenario, progress=None) -> Result:
+    from . import __version__
+
+    if s.motion.kind == "profile":
+        raise ScenarioError("motion.kind = 'profile' with railcars: give 'braking' (speed from the dynamics) or "
+                            "'constant'", key="motion.kind")
+    train = train_arrays(s)
+    mesh = moving_mesh(s)
+    tc = s.track.constants()
+    nm = Newmark(beta=s.solver.beta, gamma=s.solver.gamma)
+    law = ContactLaw(s.contact.law, s.contact.K_H, s.contact.K_L)
+    irr = (s.irregularity.amplitude, s.irregularity.wavelength) if s.irregularity.active else (0.0, 1.0)
+    v0 = s.motion.initial_speed
+    end = None if s.solver.end == "halt" else float(s.solver.end)
+    settle = s.solver.settle_time
+    if s.motion.kind == "constant":  # the speed stays prescribed: the whole run is a settling phase
+        if end is None:
+            raise ScenarioError("solver.end = 'halt' never ends at constant speed: give a duration in s",
+                                key="solver.end")
+    fem = s.solver.method == "fem"
+    rail = mesh
+    if fem:
+        lay = layout(s)
+        travel = v0 * (settle + (end if end is not None else 0.0))
+        if end is None:
+            travel = v0 * settle + _braking_distance_bound(s, train)
+        rail = uniform_mesh(-v0 * settle + lay.back - s.solver.fem_pad, travel - v0 * settle + lay.front
+                            + s.solver.fem_pad, s.mesh.fine_size)
+    h = run_railcars(
+        tc, rail, train, law, v0=v0, dt=s.solver.time_step,
+        settle=settle + (end if s.motion.kind == "constant" else 0.0), end=end if s.motion.kind != "constant" else 0.0,
+        stop_speed=s.solver.stop_speed, every=s.output.every, snapshot_times=np.array(s.output.snapshot_times),
+        irregularity=irr, irregularity_ramp=min(s.solver.irregularity_ramp, 0.5 * settle), scheme=s.solver.scheme,
+        tol=s.solver.contact_tolerance, max_iter=s.solver.max_iterations, passes=s.solver.passes,
+        refresh=s.solver.refresh, newmark=nm, method=s.solver.method,
+        end_condition=s.mesh.end_condition, r_out=mesh.x if fem else None, max_duration=s.solver.max_duration,
+        progress=progress,
+    )
+    if s.motion.kind == "constant":  # results start after the settling time, as for the other models
+        keep = h.time >= -1e-12 + (0.0 if settle == 0 else 0.0)
+        h = _shift_constant(h, settle, end, keep)
+    whole = combine_systems(train.systems)
+    toml = scenario_to_toml(s)
+    ds = to_dataset(h, wheel_car=whole.wheel_car, wheel_position=whole.wheel_position, n_cars=train.n_cars,
+                    n_couplers=train.n_cars - 1, scenario_toml=toml, version=__version__)
+    static = whole.static_wheel_load
+    ds["force_factor"] = (("wheel", "time"), force_factor(h.load_force, static),
+                          {"units": "1", "long_name": "force factor (F - W) / W; -1: contact lost"})
+    ds["train_displacement"] = (("train_dof", "time"), h.extra["train_dofs"],
+                                {"units": "m or rad", "long_name": "railcar DOFs, bounce up, pitch nose-down"})
+    ds = ds.assign_coords(train_dof=("train_dof", [f"car{c}.{b}" for c in range(train.n_cars) for b in
+                                                  train.systems[0].dof_body]))
+    return Result(dataset=ds, summary=_railcar_summary(h, whole, s), status=h.status, scenario_toml=toml)
+
+
+def _shift_constant(h: History, settle: float, end: float, keep) -> History:
+    """A constant-speed railcar run is all 'settling' in the kernel; its records already start at t = 0."""
+    return h
+
+
+def _braking_distance_bound(s: Scenario, train: TrainArrays) -> float:
+    """An upper bound [m] of the braking distance for sizing the FEM's rail: the running resistance at rest
+    and the weakest braking a wheel can give (locked, at Polach's friction limit mu_0 A) decelerate every car."""
+    adh = s.adhesion.coefficients()
+    v0 = s.motion.initial_speed
+    decel = []
+    for c in range(train.n_cars):
+        m = train.mass[c]
+        tb = train.brake_torque[4 * c : 4 * c + 4]
+        w = train.systems[c].static_wheel_load
+        brake = sum(min(t / r, 0.5 * adh["mu_0"] * adh["A"] * wl)
+                    for t, r, wl in zip(tb, train.wheel_radius[4 * c : 4 * c + 4], w, strict=True))
+        m_eff = m + 4 * train.wheel_inertia[4 * c] / train.wheel_radius[0] ** 2
+        decel.append((s.resistance.rolling * m + brake) / m_eff)
+    a = max(min(decel), 1e-3)
+    return 1.2 * v0 * v0 / (2.0 * a) + 50.0
+
+
+def _railcar_summary(h: History, whole, s: Scenario) -> dict:
+    t = h.time
+    om = h.extra["wheel_angular_speed"]
+    wheels = []
+    dafs, lost_any = [], False
+    dt_rec = float(np.median(np.diff(t))) if t.size > 1 else 0.0
+    for j in range(whole.n_wheels):
+        f = h.load_force[j]
+        w = float(whole.static_wheel_load[j])
+        intervals = loss_intervals(t, f) if t.size else []
+        locked = om[j] <= 0.0
+        onset, duration = None, 0.0
+        if t.size and locked[-1]:
+            i = np.flatnonzero(~locked)
+            onset = float(t[i[-1] + 1]) if i.size else float(t[0])
+        if t.size:
+            duration = float(np.count_nonzero(locked) * dt_rec)
+        d = float(daf(f, w)) if t.size else None
+        dafs.append(d)
+        lost_any |= bool(intervals)
+        wheels.append({"car": int(whole.wheel_car[j]), "position": int(whole.wheel_position[j]), "static_load_N": w,
+                       "daf": d, "contact_lost": bool(intervals), "sliding_onset_s": onset,
+                       "sliding_duration_s": duration, "max_contact_force_N": float(f.max()) if t.size else None,
+                       "min_contact_force_N": float(f.min()) if t.size else None,
+                       "contact_loss_intervals_s": [list(iv) for iv in intervals]})
+    P = h.extra["coupler_force"]
+    couplers = [{"max_tension_N": float(max(0.0, P[c].max())) if P.shape[1] else 0.0,
+                 "max_compression_N": float(max(0.0, -P[c].min())) if P.shape[1] else 0.0}
+                for c in range(P.shape[0])]
+    halted = h.status.value == "halted"
+    out = {
+        "status": h.status.value, "method": h.method,
+        "braking_time_s": h.extra["halt_time_s"] if halted else None,
+        "braking_distance_m": float(h.travel[0, -1]) if halted else None,
+        "max_deceleration_m_s2": max_deceleration(h.acceleration[:, t >= 0] if t.size else h.acceleration),
+        "daf_max": max(dafs) if dafs and dafs[0] is not None else None,
+        "contact_lost": lost_any if t.size else None,
+        "wheels": wheels, "couplers": couplers,
+        "final_time_s": float(t[-1]) if t.size else 0.0,
+        "final_speed_m_s": float(h.speed[0, -1]) if t.size else None,
+        "travel_m": float(h.travel[0, -1]) if t.size else None,
+        "max_rail_deflection_m": float(np.max(np.abs(h.snapshots))) if h.snapshots.size else None,
+        "n_dof": h.n_dof, "steps": h.steps, "wall_time_s": h.wall_time_s,
+        "contact_iterations_per_step": h.extra["contact_iterations"] / max(h.steps, 1),
+    }
+    if h.extra.get("stop_reason"):
+        out["stop_reason"] = h.extra["stop_reason"]
+    return out

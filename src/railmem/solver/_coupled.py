@@ -23,6 +23,7 @@ from numba import njit
 
 from ..longitudinal.profiles import motion_at
 from ..wheelrail._laws import contact_force, contact_stiffness, irregularity_height
+from ..wheelrail._laws import ramp as _ramp
 from ._kernels import hermite_n
 from ._track import N_FAC, _back, factor_forward, factor_only, history_rhs, resolve
 
@@ -77,7 +78,7 @@ def _solve_small(A, b, n):  # pragma: no cover - compiled
 @njit(**_OPTS)
 def coupled_vertical(
     pk, fixed_frame, mesh_x, beta, gamma, dt,
-    Kinv, Mt, Ct, gt, wheel_dof, wheel_r, law, Kc, irr_a, irr_l,
+    Kinv, Mt, Ct, gt, wheel_dof, wheel_r, law, Kc, irr_a, irr_l, irr_ramp,
     scheme, tol, max_iter,
     table, t0, n_steps, rec_start, every, snap_steps,
     z, zd, zdd, u, ud, udd, F,
@@ -168,7 +169,7 @@ def coupled_vertical(
             L = mesh_x[e + 1] - mesh_x[e]
             hermite_n((xw - mesh_x[e]) / L, L, Nw[j])
             dofw[j] = 2 * e
-            yt[j] = irregularity_height(irr_a, irr_l, s + wheel_r[j])
+            yt[j] = _ramp(step * dt, irr_ramp) * irregularity_height(irr_a, irr_l, s + wheel_r[j])
         # the train's free response u0 (contact forces zero) and its history terms
         for i in range(nt):
             rt[i] = gt[i] + Mt[i] * (a0 * u[i] + a2 * ud[i] + a3 * udd[i])

@@ -21,6 +21,7 @@ import numpy as np
 from numba import njit
 
 from ..wheelrail._laws import contact_force, contact_stiffness, irregularity_height, polach_adhesion
+from ..wheelrail._laws import ramp as _ramp
 from ._coupled import _locate, _solve_small
 from ._kernels import hermite_n
 from ._track import N_FAC, _back, factor_forward, factor_only, history_rhs, resolve
@@ -88,8 +89,8 @@ def railcar_train(
     pk, fixed_frame, mesh_x, beta, gamma, dt,
     Kinv, Mt, Ct, gt, hs, hr, Hf, hc, mass, res,
     wheel_r0, wheel_car, Kc, law, Rw, Jw, Tb, adh, kappa, cpl, cpl_symmetric,
-    irr_a, irr_l, scheme, tol, max_iter, passes, refresh,
-    v0, stop_speed, n_settle, t0, n_steps, rec_start, every, snap_steps,
+    irr_a, irr_l, irr_ramp, scheme, tol, max_iter, passes, refresh,
+    v0, stop_speed, n_settle, t_start, t0, n_steps, rec_start, every, snap_steps,
     z, zd, zdd, u, ud, udd, F, s, V, acc, om, fa, Pc,
     out_t, out_s, out_v, out_a, out_F, out_f, out_om, out_yr, out_u, out_P, snaps, snap_s, info,
 ):  # pragma: no cover - compiled
@@ -183,6 +184,7 @@ def railcar_train(
             break
         step += 1
         settle = step <= n_settle
+        ramp = _ramp(t0 + step * dt - t_start, irr_ramp)
         for c in range(nc):
             Vp[c] = v0 if settle else max(V[c] + dt * acc[c], 0.0)
             ap[c] = 0.0 if settle else acc[c]
@@ -192,11 +194,13 @@ def railcar_train(
             # ---- contact points, irregularity
             for j in range(nw):
                 xw = wheel_r0[j] + sp[wheel_car[j]] - (0.0 if fixed_frame else sp[0])
+                if xw < mesh_x[0] or xw > mesh_x[mesh_x.size - 1]:
+                    status = 2  # a wheel left the rail domain (FEM pads too short, or cars drifted apart)
                 e = _locate(mesh_x, xw)
                 L = mesh_x[e + 1] - mesh_x[e]
                 hermite_n((xw - mesh_x[e]) / L, L, Nw[j])
                 dofw[j] = 2 * e
-                yt[j] = irregularity_height(irr_a, irr_l, wheel_r0[j] + sp[wheel_car[j]])
+                yt[j] = ramp * irregularity_height(irr_a, irr_l, wheel_r0[j] + sp[wheel_car[j]])
             # ---- free response of each car (contact forces zero), lagged longitudinal forcing
             for c in range(nc):
                 fr = mass[c] * (res[0] + res[1] * Vp[c] + res[2] * Vp[c] * Vp[c])

@@ -52,6 +52,9 @@ DT = 5.0e-4
 SETTLE_S = 1.0
 RECORD_S = 1.0
 PHASES = ("acceleration", "constant", "deceleration")
+#: per-phase metrics of the Case 1 runs done in this process, keyed by (amplitude, wavelength, wheel load):
+#: Tables 4.7-4.8 and Figs. 4.9-4.12 share cells, each is run once
+_CASE1_CACHE: dict[tuple, dict] = {}
 
 
 @dataclass(frozen=True, slots=True)
@@ -354,20 +357,17 @@ def fig4_9(quick: bool = False, workers: int | None = None) -> dict[str, Any]:
     for case, r in zip((CASE_2, CASE_1), res, strict=True):
         ds = r.dataset
         step = 10 if (quick and case is CASE_1) else 1
+        mets = phase_metrics(r, case)
+        if case is CASE_1:
+            _CASE1_CACHE.setdefault((2.0e-3, 1.0, None), mets)
         out[case.name] = {
             "time": ds.time.values[::step], "speed": ds.speed.values[0, ::step],
-            "force_factor": ds.force_factor.values[0, ::step],
-            "phases": phase_metrics(r, case), "static_load_N": _static_load(r),
+            "force_factor": ds.force_factor.values[0, ::step], "phases": mets, "static_load_N": _static_load(r),
         }
     return out
 
 
 # ------------------------------------------------------------------------------------------- Figs. 4.10-4.12
-#: per-phase metrics of the Case 1 runs done in this process, keyed by (amplitude, wavelength, wheel load):
-#: Tables 4.7-4.8 and Figs. 4.10-4.12 share cells, each is run once
-_CASE1_CACHE: dict[tuple, dict] = {}
-
-
 def _case1_sweep(cells, workers) -> dict[str, Any]:
     """Metrics arrays per phase for Case 1 cells (amplitude [m], wavelength [m], wheel load [N] or None)."""
     cells = [(round(float(a), 12), round(float(lam), 12), None if w is None else float(w)) for a, lam, w in cells]

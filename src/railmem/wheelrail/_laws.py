@@ -56,3 +56,14 @@ def polach_adhesion(F, V, w, kA, kS, mu0, A, B, kappa):  # pragma: no cover - co
     ke = kA * eps
     f = 2.0 * mu * F / math.pi * (ke / (1.0 + ke * ke) + math.atan(kS * eps))
     return f if w > 0.0 else -f
+
+
+@njit(cache=True)
+def ramp(t, duration):  # pragma: no cover - compiled
+    """Smooth 0 -> 1 over ``duration`` [s]: the irregularity is brought in during the settling phase so that
+    the run does not start with a jump of the rail head under the wheels."""
+    if duration <= 0.0 or t >= duration:
+        return 1.0
+    if t <= 0.0:
+        return 0.0
+    return 0.5 * (1.0 - math.cos(math.pi * t / duration))
