@@ -131,14 +131,19 @@ def test_fig4_6_low_speed_laws_agree_at_every_amplitude():
 
 
 def test_fig4_7_resonance_peaks_at_the_bold_wavelengths_of_table4_3():
-    """Local peaks of the DAF over wavelength (1.5 mm, beyond the short-wavelength rise) at 2.0, 2.5 and 3.5 m
-    for 50, 70 and 90 m/s (thesis section 4.6.1.1, the bold cells of Table 4.3). Measured at 0.25 m steps:
-    2.0, 2.5, 3.5 m. Bound: within one step."""
+    """Local peaks of the DAF over wavelength (1.5 mm, beyond the short-wavelength rise, nonlinear Hertz) where
+    the exciting frequency meets the wheel-set's 27.6 Hz: on Table 4.3's 0.5 m grid at the bold 2.0, 2.5 and
+    3.5 m for 50, 70 and 90 m/s (measured: the same; runner-up 1.5, 3.0, 3.0 m at 80 %, 80 %, 90 % of the
+    peak). On a 0.25 m grid the peaks are at 1.75, 2.5, 3.25 m, f_e = 28.6, 28.0, 27.7 Hz. Bound: f_e at the
+    fine peak within 10 % of the wheel-set frequency."""
+    fn = ch4.wheelset_frequency(70.0)
     lams = np.round(np.arange(1.5, 5.0 + 1e-9, 0.25), 3)
-    for v, peak in ((50.0, 2.0), (70.0, 2.5), (90.0, 3.5)):
+    for v, bold in ((50.0, 2.0), (70.0, 2.5), (90.0, 3.5)):
         scen = [ch4.constant_speed_scenario(v, 1.5e-3, lam) for lam in lams]
         d = np.array([m["daf"] for m in ch4.run_constant(scen, WORKERS)])
-        assert abs(lams[np.argmax(d)] - peak) <= 0.25 + 1e-9, (v, lams[np.argmax(d)])
+        coarse = np.isclose(lams % 0.5, 0.0)
+        assert lams[coarse][np.argmax(d[coarse])] == bold, (v, d)
+        assert abs(v / lams[np.argmax(d)] / fn - 1.0) < 0.10, (v, lams[np.argmax(d)])
 
 
 def test_fig4_8_larger_wheel_load_smaller_daf_and_closer_laws():

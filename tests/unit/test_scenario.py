@@ -81,4 +81,4 @@ def test_malformed_toml(tmp_path):
 def test_dict_form_has_every_section():
     d = scenario_to_dict(load_scenario())
     assert set(d) == {"title", "track", "irregularity", "mesh", "train", "contact", "adhesion", "motion",
-                      "solver", "output"}
+                      "resistance", "solver", "output"}
