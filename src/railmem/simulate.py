@@ -9,7 +9,15 @@ import numpy as np
 
 from ._validate import ScenarioError
 from .longitudinal.profiles import Phase, halt_time, phase_table
-from .results.metrics import daf, exciting_frequency, force_factor, loss_intervals, max_deceleration
+from .results.metrics import (
+    daf,
+    exciting_frequency,
+    force_factor,
+    lock_intervals,
+    loss_intervals,
+    max_deceleration,
+    sliding_onset,
+)
 from .results.result import Result, to_dataset
 from .scenario import Scenario, _train_positions, scenario_to_toml
 from .solver.coupled import ContactLaw, run_coupled
@@ -328,18 +336,16 @@ def _railcar_summary(h: History, whole, s: Scenario) -> dict:
         w = float(whole.static_wheel_load[j])
         intervals = loss_intervals(t, f) if t.size else []
         locked = om[j] <= 0.0
-        onset, duration = None, 0.0
-        if t.size and locked[-1]:
-            i = np.flatnonzero(~locked)
-            onset = float(t[i[-1] + 1]) if i.size else float(t[0])
-        if t.size:
-            duration = float(np.count_nonzero(locked) * dt_rec)
+        intervals_locked = lock_intervals(t, locked)
+        onset = sliding_onset(t, locked, h.speed[int(whole.wheel_car[j])], s.motion.initial_speed)
+        duration = float(np.count_nonzero(locked) * dt_rec) if t.size else 0.0
         d = float(daf(f, w)) if t.size else None
         dafs.append(d)
         lost_any |= bool(intervals)
         wheels.append({"car": int(whole.wheel_car[j]), "position": int(whole.wheel_position[j]), "static_load_N": w,
                        "daf": d, "contact_lost": bool(intervals), "sliding_onset_s": onset,
-                       "sliding_duration_s": duration, "max_contact_force_N": float(f.max()) if t.size else None,
+                       "sliding_duration_s": duration, "lock_intervals_s": intervals_locked,
+                       "max_contact_force_N": float(f.max()) if t.size else None,
                        "min_contact_force_N": float(f.min()) if t.size else None,
                        "contact_loss_intervals_s": [list(iv) for iv in intervals]})
     P = h.extra["coupler_force"]

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["max_deceleration", "daf", "loss_intervals", "force_factor", "exciting_frequency", "resonant_speed"]
+__all__ = ["lock_intervals", "sliding_onset", "REST_FRACTION", "max_deceleration", "daf", "loss_intervals",
+           "force_factor", "exciting_frequency", "resonant_speed"]
 
 
 def max_deceleration(acceleration: np.ndarray) -> float:
@@ -42,3 +43,34 @@ def exciting_frequency(speed: float, wavelength: float) -> float:
 def resonant_speed(natural_frequency_hz: float, wavelength: float) -> float:
     """s'_r = lambda_t f_n [m/s] at which the irregularity excites f_n (Eq. 4.9)."""
     return wavelength * natural_frequency_hz
+
+
+#: below this fraction of the initial speed the train is coming to rest: a wheel that re-adheres only then
+#: (Polach's friction rises as the slip velocity falls) is counted as sliding "for the rest of the journey"
+REST_FRACTION = 0.05
+
+
+def lock_intervals(time: np.ndarray, locked: np.ndarray) -> list[list[float]]:
+    """Intervals [s] during which a wheel is locked (angular speed zero)."""
+    if not locked.any():
+        return []
+    edges = np.flatnonzero(np.diff(np.concatenate(([0], locked.astype(np.int8), [0]))))
+    return [[float(time[a]), float(time[b - 1])] for a, b in zip(edges[0::2], edges[1::2], strict=True)]
+
+
+def sliding_onset(time: np.ndarray, locked: np.ndarray, speed: np.ndarray, initial_speed: float) -> float | None:
+    """The thesis's t_s [s]: the start of the lock that lasts for the rest of the journey, None if none does.
+
+    "The rest of the journey" ends when the train is below REST_FRACTION of its initial speed: a wheel that
+    re-adheres only in that final creep to rest still counts as sliding from t_s on (docs/theory/braking.md).
+    """
+    if time.size == 0 or not locked.any():
+        return None
+    moving = speed > REST_FRACTION * initial_speed
+    relevant = locked | ~moving
+    if not relevant[-1]:
+        return None
+    free = np.flatnonzero(~relevant)
+    start = free[-1] + 1 if free.size else 0
+    run = np.flatnonzero(locked[start:])
+    return float(time[start + run[0]]) if run.size else None

@@ -20,7 +20,13 @@ import math
 import numpy as np
 from numba import njit
 
-from ..wheelrail._laws import contact_force, contact_stiffness, irregularity_height, polach_adhesion
+from ..wheelrail._laws import (
+    contact_force,
+    contact_stiffness,
+    irregularity_height,
+    polach_adhesion,
+    polach_adhesion_dw,
+)
 from ..wheelrail._laws import ramp as _ramp
 from ._coupled import _locate, _solve_small
 from ._kernels import hermite_n
@@ -49,39 +55,35 @@ def coupler_force(k, c, gap, symmetric, delta, rate):  # pragma: no cover - comp
 
 
 @njit(**_OPTS)
-def _spin(J, R, Tb, dt, om_n, F, V, kA, kS, mu0, A, B, kappa):  # pragma: no cover - compiled
+def _spin(J, R, Tb, dt, om_n, om_start, F, V, kA, kS, mu0, A, B, kappa):  # pragma: no cover - compiled
     """Backward-Euler spin of one wheel: J (om - om_n)/dt = R f(V - R om) - Tb, with om >= 0 (the brake
-    cannot drive the wheel backwards: a locked wheel stays locked while R f <= Tb). Returns (om, f)."""
-    f0 = polach_adhesion(F, V, V, kA, kS, mu0, A, B, kappa)
-    if Tb > 0.0 and J * (0.0 - om_n) / dt - R * f0 + Tb >= 0.0:
-        return 0.0, f0
+    cannot drive the wheel backwards: a locked wheel stays locked while R f <= Tb). Newton from
+    ``om_start`` inside the bracket [0, max(om_n, V/R) + 1], where the residual changes sign. Returns (om, f)."""
+    if Tb > 0.0:
+        f0 = polach_adhesion(F, V, V, kA, kS, mu0, A, B, kappa)
+        if -J * om_n / dt - R * f0 + Tb >= 0.0:
+            return 0.0, f0
     lo = 0.0
-    hi = max(om_n, V / R) + 1.0
+    hi = max(om_n, V / R) + 1.0  # there w < 0, so f <= 0 and the residual is > 0
+    om = min(max(om_start, 0.0), hi)
+    f = 0.0
     for _ in range(60):
-        fh = polach_adhesion(F, V, V - R * hi, kA, kS, mu0, A, B, kappa)
-        if J * (hi - om_n) / dt - R * fh + Tb > 0.0:
-            break
-        hi *= 2.0
-    om = min(max(om_n, lo), hi)
-    for _ in range(100):
-        f = polach_adhesion(F, V, V - R * om, kA, kS, mu0, A, B, kappa)
+        f, df = polach_adhesion_dw(F, V, V - R * om, kA, kS, mu0, A, B, kappa)
         r = J * (om - om_n) / dt - R * f + Tb
         if r > 0.0:
             hi = om
         else:
             lo = om
-        # Newton with a numerical slope, kept inside the bracket
-        d = 1.0e-7 * max(1.0, om)
-        f2 = polach_adhesion(F, V, V - R * (om + d), kA, kS, mu0, A, B, kappa)
-        slope = J / dt - R * (f2 - f) / d
+        slope = J / dt + R * R * df
         nxt = om - r / slope if slope > 0.0 else 0.5 * (lo + hi)
-        if not (lo < nxt < hi):
+        if not (lo <= nxt <= hi):
             nxt = 0.5 * (lo + hi)
-        if abs(nxt - om) <= 1.0e-13 * max(1.0, om) or hi - lo <= 1.0e-13 * max(1.0, hi):
+        if abs(nxt - om) <= 1.0e-12 * max(1.0, om):
             om = nxt
             break
         om = nxt
-    return om, polach_adhesion(F, V, V - R * om, kA, kS, mu0, A, B, kappa)
+    f, _ = polach_adhesion_dw(F, V, V - R * om, kA, kS, mu0, A, B, kappa)
+    return om, f
 
 
 @njit(**_OPTS)
@@ -330,7 +332,8 @@ def railcar_train(
                     for j in range(nw):
                         c = wheel_car[j]
                         Vc = max(Vn[c], 1.0e-6)
-                        omj, fj = _spin(Jw[j], Rw[j], Tb[j], dt, om[j], F[j], Vc, kA, kS, mu0, A, B, kappa[j])
+                        start = omn[j] if it > 0 else om[j]
+                        omj, fj = _spin(Jw[j], Rw[j], Tb[j], dt, om[j], start, F[j], Vc, kA, kS, mu0, A, B, kappa[j])
                         omn[j] = omj
                         fan[j] = fj
                         fsum[c] += fj
@@ -345,7 +348,7 @@ def railcar_train(
                         vnew = V[c] + dt / mass[c] * (pnet - fsum[c] - fr)
                         dv = max(dv, abs(vnew - Vn[c]))
                         Vn[c] = vnew
-                    if dv <= 1.0e-12 * max(v0, 1.0):
+                    if dv <= 1.0e-11 * max(v0, 1.0):
                         break
             for c in range(nc):
                 Vp[c] = Vn[c]

@@ -67,3 +67,25 @@ def ramp(t, duration):  # pragma: no cover - compiled
     if t <= 0.0:
         return 0.0
     return 0.5 * (1.0 - math.cos(math.pi * t / duration))
+
+
+@njit(cache=True)
+def polach_adhesion_dw(F, V, w, kA, kS, mu0, A, B, kappa):  # pragma: no cover - compiled
+    """Polach's adhesion force f [N] (as :func:`polach_adhesion`) and its slope df/dw [N s/m] (even in w)."""
+    if F <= 0.0:
+        return 0.0, 0.0
+    aw = abs(w)
+    ex = math.exp(-B * aw)
+    mu = mu0 * ((1.0 - A) * ex + A)
+    dmu = -mu0 * (1.0 - A) * B * ex
+    Cc = kappa / (max(V, 1.0e-6) * F ** (1.0 / 3.0))
+    eps = Cc * aw / mu
+    deps = Cc / mu * (1.0 - aw * dmu / mu)
+    ke = kA * eps
+    ks = kS * eps
+    g = ke / (1.0 + ke * ke) + math.atan(ks)
+    dg = kA * (1.0 - ke * ke) / (1.0 + ke * ke) ** 2 + kS / (1.0 + ks * ks)
+    c = 2.0 * F / math.pi
+    f = c * mu * g
+    df = c * (dmu * g + mu * dg * deps)
+    return (f if w > 0.0 else (-f if w < 0.0 else 0.0)), df
