@@ -14,7 +14,7 @@ $(STAMP): pyproject.toml
 	touch $(STAMP)
 
 run: $(STAMP)
-	$(BIN)/railmem run scenarios/ch3_fig3_2b.toml --out out/default
+	$(BIN)/railmem run --out out/default
 
 test: $(STAMP)
 	$(BIN)/python -m ruff check src tests benchmarks examples

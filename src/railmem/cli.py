@@ -31,7 +31,38 @@ def parser() -> argparse.ArgumentParser:
     m.add_argument("--json", action="store_true", help="print JSON")
     m.add_argument("--max-frequency", type=float, default=100.0, help="highest frequency listed [Hz] (100)")
     m.add_argument("--set", dest="sets", action="append", default=[], metavar="KEY=VALUE")
+    q = sub.add_parser("torques", help="optimal and critical braking torques (bisection on full runs)")
+    q.add_argument("scenario", nargs="?", help="scenario TOML file (default: the thesis's single railcar)")
+    q.add_argument("--json", action="store_true", help="print JSON")
+    q.add_argument("--resolution", type=float, default=100.0, help="bracket width at the end [N m] (100)")
+    q.add_argument("--workers", type=int, default=None, help="parallel runs (default: every core)")
+    q.add_argument("--set", dest="sets", action="append", default=[], metavar="KEY=VALUE")
     return p
+
+
+def _cmd_torques(args: argparse.Namespace) -> int:
+    import json
+
+    from . import load_scenario
+    from .studies.torques import optimal_and_critical_torques
+
+    if not args.resolution > 0:
+        raise ScenarioError(f"--resolution = {args.resolution:g} N m: must be > 0")
+    if args.workers is not None and args.workers < 1:
+        raise ScenarioError(f"--workers = {args.workers}: must be >= 1")
+    s = load_scenario(args.scenario, args.sets)
+    if s.train.cars[0].model != "railcar" or s.motion.kind != "braking":
+        raise ScenarioError("torques needs a braking railcar scenario (train.cars.*.model = 'railcar', "
+                            "motion.kind = 'braking')")
+    out = optimal_and_critical_torques(s, resolution=args.resolution, workers=args.workers)
+    if args.json:
+        print(json.dumps(out, indent=2))
+    else:
+        fmt = lambda v: "-" if v is None else f"{v / 1e3:.1f} kN m"  # noqa: E731
+        print(f"  train   optimal {fmt(out['optimal_torque_Nm'])}   critical {fmt(out['critical_torque_Nm'])}")
+        for i, c in enumerate(out["cars"]):
+            print(f"  car {i}   optimal {fmt(c['optimal_torque_Nm'])}   critical {fmt(c['critical_torque_Nm'])}")
+    return 0
 
 
 def _cmd_modes(args: argparse.Namespace) -> int:
@@ -82,7 +113,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
 def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
-        return {"run": _cmd_run, "modes": _cmd_modes}[args.command](args)
+        return {"run": _cmd_run, "modes": _cmd_modes, "torques": _cmd_torques}[args.command](args)
     except ScenarioError as err:
         print(f"railmem: {err}", file=sys.stderr)
         return 2

@@ -135,7 +135,8 @@ class SolverSpec:
     Parameters
     ----------
     method : str        "mem", "mem_piecewise" (Koh et al. 2003: no s'' terms) or "fem" (fixed frame).
-    scheme : str        train-track coupling: "explicit" or "implicit".
+    scheme : str        train-track coupling: "implicit" (Newton on the contact forces, any dt; default) or
+                        "explicit" (fixed point, the thesis's scheme: needs dt <= about 1e-4 s for a railcar).
     time_step : float   dt [s], in [1e-6, 1e-2] (2e-4).
     end : str or float  "halt" (run until the speed is below ``stop_speed``) or a duration [s].
     stop_speed : float  [m/s], > 0 (0.1).
@@ -154,7 +155,7 @@ class SolverSpec:
     """
 
     method: str = "mem"
-    scheme: str = "explicit"
+    scheme: str = "implicit"
     time_step: float = 2.0e-4
     end: str | float = "halt"
     stop_speed: float = 0.1

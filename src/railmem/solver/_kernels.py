@@ -14,8 +14,7 @@ import numpy as np
 from numba import njit
 
 from ..longitudinal.profiles import motion_at
-from ._banded import factor, matvec_add, solve
-from ._track import N_FAC, factor_solve_step
+from ._track import N_FAC, factor_only, factor_solve_step, history_rhs, resolve
 
 __all__ = ["mem_moving_loads", "fem_moving_loads", "hermite_n", "STATUS_END", "STATUS_HALTED", "STATUS_DIVERGED"]
 
@@ -119,15 +118,15 @@ def mem_moving_loads(
 
 @njit(**_OPTS)
 def fem_moving_loads(
-    parts, beta, gamma, dt, x0, h, load_r, load_f, table, t0, n_steps, rec_start, every, snap_steps,
+    pk, beta, gamma, dt, x0, h, load_r, load_f, table, t0, n_steps, rec_start, every, snap_steps,
     z, zd, zdd, out_t, out_s, out_v, out_a, out_y, snaps, snap_s,
 ):  # pragma: no cover - compiled
     """Fixed-frame FEM time loop on a uniform mesh (first node x0 [m], element size h [m]).
 
     The loads sit at x = s(t) + load_r and are spread on their element through the shape functions
-    (thesis section 3.6); the matrices are constant (parts at s' = s'' = 0) and factorised once.
+    (thesis section 3.6); the matrices are constant (the packed parts at s' = s'' = 0), factorised once.
     """
-    n = parts.shape[2]
+    n = pk.shape[0]
     ndof = 2 * n
     a0 = 1.0 / (beta * dt * dt)
     a1 = gamma / (beta * dt)
@@ -135,17 +134,12 @@ def fem_moving_loads(
     a3 = 1.0 / (2.0 * beta) - 1.0
     a4 = gamma / beta - 1.0
     a5 = dt * (gamma / (2.0 * beta) - 1.0)
-    M = parts[0]
-    C0 = parts[1]
-    keff = parts[3] + a0 * parts[0] + a1 * parts[1]
-    fac = np.empty((3, n, 2, 2))
+    fac = np.zeros((n, N_FAC))
     status = STATUS_END
-    if not factor(keff, fac):
+    if not factor_only(pk, 0.0, 0.0, fac):
         return 0, 0, STATUS_DIVERGED
     rhs = np.empty(ndof)
     znew = np.empty(ndof)
-    u = np.empty(ndof)
-    w = np.empty(ndof)
     nv = np.empty(4)
     n_rec = 0
     i_snap = 0
@@ -176,9 +170,7 @@ def fem_moving_loads(
             break
         step += 1
         s, v, a = motion_at(table, t0 + step * dt)
-        _newmark_vectors(z, zd, zdd, a0, a1, a2, a3, a4, a5, u, w)
-        for i in range(ndof):
-            rhs[i] = 0.0
+        history_rhs(pk, 0.0, z, zd, zdd, a0, a2, a3, a1, a4, a5, rhs)
         for j in range(load_f.size):
             x = s + load_r[j]
             e = int(np.floor((x - x0) / h))
@@ -187,9 +179,7 @@ def fem_moving_loads(
             hermite_n((x - x0 - e * h) / h, h, nv)
             for q in range(4):
                 rhs[2 * e + q] -= load_f[j] * nv[q]
-        matvec_add(M, u, rhs, 1.0)
-        matvec_add(C0, w, rhs, 1.0)
-        solve(keff, fac, rhs, znew)
+        resolve(fac, rhs, znew)
         if _newmark_update(z, zd, zdd, znew, dt, gamma, a0, a2, a3):
             status = STATUS_DIVERGED
     return n_rec, step, status

@@ -18,6 +18,7 @@ from ..track.mesh import Mesh, uniform_mesh
 from ..track.parts import assemble_parts, constrain
 from . import _kernels
 from ._banded import factor_solve, matvec_add, new_factors
+from ._track import pack_parts
 from .history import History
 from .mem import (
     _STATUS,
@@ -83,7 +84,8 @@ def run_fem_moving_loads(
     z = steady_state(parts, p, v0)
     zd = fixed_frame_velocity(parts, mesh, z, v0, end_condition)
     zdd = initial_acceleration(parts, p, z, zd, 0.0, 0.0)
-    P = stack_parts(parts)
+    a0n, a1n = newmark.constants(grid.dt)[:2]
+    P = pack_parts(stack_parts(parts), a0n, a1n)
     nr = grid.n_records
     out = {k: np.zeros(nr) for k in ("t", "s", "v", "a")}
     out_y = np.zeros((forces.size, nr))
