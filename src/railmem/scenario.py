@@ -32,7 +32,7 @@ from .wheelrail.polach import Adhesion
 __all__ = [
     "Scenario", "MeshSpec", "TrainSpec", "Motion", "SolverSpec", "OutputSpec", "ScenarioError",
     "load_scenario", "scenario_from_dict", "scenario_to_dict", "scenario_to_toml", "apply_sets",
-    "replace_path", "CAR_MODELS",
+    "replace_path", "CAR_MODELS", "domain_length",
 ]
 
 CAR_MODELS: dict[str, type] = {"moving_load": MovingLoad, "sprung_mass": SprungMass, "railcar": Railcar}
@@ -44,7 +44,8 @@ class MeshSpec:
 
     Parameters
     ----------
-    length : float        domain length [m] (thesis: 50 m for a load or 3-DOF train, 68.5 m for a railcar).
+    length : float or None  domain length [m]; default the thesis's: 50 m for a load or a 3-DOF train, 68.5 m
+                          for one railcar, 95, 120, 145 m for 2, 3, 4 railcars (45 + 25 N m for N >= 2).
     fine_size : float     element size at the loads and wheels [m] (0.25).
     coarse_size : float   element size far from them [m] (1.0).
     ahead : float or None part of the length ahead of the front load or wheel [m]; default 40 % of what the
@@ -54,7 +55,7 @@ class MeshSpec:
     end_condition : str   "clamped" (deflection and slope zero at both ends) or "free".
     """
 
-    length: float = 68.5
+    length: float | None = None
     fine_size: float = 0.25
     coarse_size: float = 1.0
     ahead: float | None = None
@@ -63,11 +64,12 @@ class MeshSpec:
     end_condition: str = "clamped"
 
     def __post_init__(self) -> None:
-        check(self, "length", unit="m", gt=1.0, le=1.0e4)
-        check(self, "fine_size", unit="m", gt=1e-3, le=0.25 * self.length)
-        check(self, "coarse_size", unit="m", ge=self.fine_size, le=0.25 * self.length)
-        check(self, "ahead", unit="m", gt=0.0, lt=self.length, allow_none=True)
-        check(self, "fine_margin", unit="m", ge=0.0, le=self.length)
+        check(self, "length", unit="m", gt=1.0, le=1.0e4, allow_none=True)
+        top = 1.0e4 if self.length is None else self.length
+        check(self, "fine_size", unit="m", gt=1e-3, le=0.25 * top)
+        check(self, "coarse_size", unit="m", ge=self.fine_size, le=0.25 * top)
+        check(self, "ahead", unit="m", gt=0.0, lt=top, allow_none=True)
+        check(self, "fine_margin", unit="m", ge=0.0, le=top)
         check(self, "growth", gt=1.0, le=3.0)
         check_choice(self, "end_condition", ("clamped", "free"))
 
@@ -259,12 +261,23 @@ def _check_consistency(s: Scenario) -> None:
     # the domain must hold the train with room ahead
     r = _train_positions(s)
     extent = max(r) - min(r)
-    if extent >= 0.9 * s.mesh.length:
-        raise err(f"mesh.length = {s.mesh.length:g} m: too short for a train {extent:g} m long "
+    length = domain_length(s)
+    if extent >= 0.9 * length:
+        raise err(f"mesh.length = {length:g} m: too short for a train {extent:g} m long "
                   "(needs at least 1.1 x its length)", key="mesh.length")
-    if s.mesh.ahead is not None and s.mesh.ahead > s.mesh.length - extent - 1.0:
+    if s.mesh.ahead is not None and s.mesh.ahead > length - extent - 1.0:
         raise err(f"mesh.ahead = {s.mesh.ahead:g} m: leaves less than 1 m behind the train "
-                  f"(length {s.mesh.length:g} m, train {extent:g} m)", key="mesh.ahead")
+                  f"(length {length:g} m, train {extent:g} m)", key="mesh.ahead")
+
+
+def domain_length(s: Scenario) -> float:
+    """The moving domain's length [m]: ``mesh.length``, or the thesis's for the train (MeshSpec)."""
+    if s.mesh.length is not None:
+        return s.mesh.length
+    n = len(s.train.cars)
+    if s.train.cars[0].model != "railcar":
+        return 50.0
+    return 68.5 if n == 1 else 45.0 + 25.0 * n
 
 
 def _train_positions(s: Scenario) -> list[float]:

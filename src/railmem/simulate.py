@@ -19,7 +19,7 @@ from .results.metrics import (
     sliding_onset,
 )
 from .results.result import Result, to_dataset
-from .scenario import Scenario, _train_positions, scenario_to_toml
+from .scenario import Scenario, _train_positions, domain_length, scenario_to_toml
 from .solver.coupled import ContactLaw, run_coupled
 from .solver.fem import fem_mesh, run_fem_moving_loads
 from .solver.history import History
@@ -48,9 +48,10 @@ class Layout:
 def layout(s: Scenario) -> Layout:
     r = _train_positions(s)
     extent = max(r) - min(r)
-    ahead = s.mesh.ahead if s.mesh.ahead is not None else 0.4 * (s.mesh.length - extent)
+    length = domain_length(s)
+    ahead = s.mesh.ahead if s.mesh.ahead is not None else 0.4 * (length - extent)
     front = max(r) + ahead
-    return Layout(back=front - s.mesh.length, front=front, fine_from=min(r) - s.mesh.fine_margin,
+    return Layout(back=front - length, front=front, fine_from=min(r) - s.mesh.fine_margin,
                   fine_to=max(r) + s.mesh.fine_margin)
 
 
@@ -237,7 +238,7 @@ def train_arrays(s: Scenario) -> TrainArrays:
         cpl = np.array([COUPLER_TABLE_6_1[0 if i == 0 else 1] for i in range(nc - 1)]).reshape(-1, 3)
     return TrainArrays(
         systems=systems, hs=np.stack([t[0] for t in terms]), hr=np.stack([t[1] for t in terms]),
-        Hf=np.stack([t[2] for t in terms]), hc=np.zeros((nc, 10)),
+        Hf=np.stack([t[2] for t in terms]), hc=np.stack([c.coupler_terms() for c in cars]),
         mass=np.array([c.total_mass for c in cars]), wheel_radius=np.full(4 * nc, ct.wheel_radius),
         wheel_inertia=np.repeat([c.wheel_inertia for c in cars], 4),
         brake_torque=np.array([s.motion.braking_torque if braking and i in braked else 0.0

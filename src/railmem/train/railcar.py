@@ -30,6 +30,9 @@ class Railcar:
     primary_stiffness k_p [N/m] (590e3), primary_damping c_p [N s/m] (19.6e3),
     bogie_half_spacing l1 [m] (8.75), wheelbase_half l2 [m] (1.25),
     h1, h2, h3 [m] (0.75, 0.42, 0.20): heights of the longitudinal internal forces (Eqs. 5.2, 5.5),
+    coupler_height h4 [m] (0.8): vertical distance between the couplers and the car body's centre of mass
+    (Eq. 6.2; not printed in the thesis: couplers at 1.0 m above the rail (EN 15020), car body centre of
+    mass about 1.8 m, docs/theory/couplers.md),
     car_length [m] (25): spacing of consecutive cars' centres in a train.
     """
 
@@ -49,6 +52,7 @@ class Railcar:
     h1: float = 0.75
     h2: float = 0.42
     h3: float = 0.20
+    coupler_height: float = 0.8
     car_length: float = 25.0
 
     def __post_init__(self) -> None:
@@ -62,7 +66,7 @@ class Railcar:
             check(self, f, unit="N s/m", ge=0.0, le=1.0e8)
         check(self, "wheelbase_half", unit="m", gt=0.0, le=10.0)
         check(self, "bogie_half_spacing", unit="m", gt=self.wheelbase_half, le=50.0)
-        for f in ("h1", "h2", "h3"):
+        for f in ("h1", "h2", "h3", "coupler_height"):
             check(self, f, unit="m", ge=0.0, le=5.0)
         check(self, "car_length", unit="m", gt=2.0 * (self.bogie_half_spacing + self.wheelbase_half), le=100.0)
 
@@ -120,6 +124,13 @@ class Railcar:
             static_wheel_load=np.full(4, self.static_wheel_load), dof_body=RAILCAR_DOFS,
             wheel_car=np.full(4, car), wheel_position=np.arange(1, 5),
         )
+
+    def coupler_terms(self) -> np.ndarray:
+        """Coefficient h_c (10,) of the net coupler force F_cf - F_cr [N] (forward positive) on the right-hand
+        side: (h1 - h4) on the car body's pitch (Eq. 6.2)."""
+        hc = np.zeros(10)
+        hc[1] = self.h1 - self.coupler_height
+        return hc
 
     def longitudinal_terms(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Coefficients (h_s, h_r, H_f) of the longitudinal terms on the right-hand side of Eqs. 5.2, 5.5, 5.6:
