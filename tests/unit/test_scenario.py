@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from railmem import ScenarioError, load_scenario, replace_path
-from railmem.scenario import apply_sets, scenario_to_dict, scenario_to_toml
+from railmem.scenario import apply_sets, domain_length, scenario_to_dict, scenario_to_toml
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -16,7 +16,7 @@ def test_defaults_are_the_thesis_single_railcar_braking_case():
     s = load_scenario()
     assert s.train.cars[0].model == "railcar" and s.train.cars[0].car_body_mass == 23.4e3
     assert (s.motion.kind, s.motion.initial_speed, s.motion.braking_torque) == ("braking", 70.0, 11.0e3)
-    assert s.adhesion.condition == "dry" and s.mesh.length == 68.5
+    assert s.adhesion.condition == "dry" and domain_length(s) == 68.5
     assert (s.irregularity.amplitude, s.irregularity.wavelength) == (1.5e-3, 4.0)
 
 
@@ -82,3 +82,15 @@ def test_dict_form_has_every_section():
     d = scenario_to_dict(load_scenario())
     assert set(d) == {"title", "track", "irregularity", "mesh", "train", "contact", "adhesion", "motion",
                       "resistance", "solver", "output"}
+
+
+def test_domain_length_defaults_follow_the_thesis():
+    assert domain_length(load_scenario(None)) == 68.5
+    two = {"train": {"cars": [{"preset": "locomotive"}, {"preset": "passenger"}]}}
+    assert domain_length(load_scenario(two)) == 95.0
+    three = {"train": {"cars": [{"preset": "locomotive"}] + [{"preset": "passenger"}] * 2}}
+    assert domain_length(load_scenario(three)) == 120.0
+    four = {"train": {"cars": [{"preset": "locomotive"}] + [{"preset": "passenger"}] * 3}}
+    assert domain_length(load_scenario(four)) == 145.0
+    assert domain_length(load_scenario({"train": {"cars": [{"model": "sprung_mass"}]},
+                                        "motion": {"kind": "constant"}, "solver": {"end": 1.0}})) == 50.0
