@@ -233,9 +233,9 @@ def train_arrays(s: Scenario) -> TrainArrays:
     kappa = s.adhesion.shear_modulus * math.pi * c11(a1, b1, ct.poisson_ratio) * a1 * b1 / 4.0
     adh = s.adhesion.coefficients()
     if s.train.couplers:
-        cpl = np.array([[c.stiffness, c.damping, c.gap] for c in s.train.couplers])
+        cpl = np.array([[c.stiffness, c.damping, c.gap, float(c.slack == "symmetric")] for c in s.train.couplers])
     else:
-        cpl = np.array([COUPLER_TABLE_6_1[0 if i == 0 else 1] for i in range(nc - 1)]).reshape(-1, 3)
+        cpl = np.array([(*COUPLER_TABLE_6_1[0 if i == 0 else 1], 0.0) for i in range(nc - 1)]).reshape(-1, 4)
     return TrainArrays(
         systems=systems, hs=np.stack([t[0] for t in terms]), hr=np.stack([t[1] for t in terms]),
         Hf=np.stack([t[2] for t in terms]), hc=np.stack([c.coupler_terms() for c in cars]),

@@ -90,7 +90,7 @@ def _spin(J, R, Tb, dt, om_n, om_start, F, V, kA, kS, mu0, A, B, kappa):  # prag
 def railcar_train(
     pk, fixed_frame, mesh_x, beta, gamma, dt,
     Kinv, Mt, Ct, gt, hs, hr, Hf, hc, mass, res,
-    wheel_r0, wheel_car, Kc, law, Rw, Jw, Tb, adh, kappa, cpl, cpl_symmetric,
+    wheel_r0, wheel_car, Kc, law, Rw, Jw, Tb, adh, kappa, cpl,
     irr_a, irr_l, irr_ramp, scheme, tol, max_iter, passes, refresh,
     v0, stop_speed, n_settle, t_start, t0, n_steps, rec_start, every, snap_steps,
     z, zd, zdd, u, ud, udd, F, s, V, acc, om, fa, Pc,
@@ -99,7 +99,7 @@ def railcar_train(
     """Railcars (nc) braking on the rail; see the module docstring. Arrays per car: Kinv (nc, 10, 10),
     Mt, gt, hs, hr, hc (nc, 10), Ct (nc, 10, 10), Hf (nc, 10, 4), mass (nc,) [kg]; res (3,) Davis
     coefficients per kg; per wheel (4 nc): wheel_r0 [m], wheel_car, Kc, Rw [m], Jw [kg m^2], Tb [N m],
-    kappa; adh = (k_A, k_S, mu_0, A, B); cpl (nc - 1, 3) = stiffness, damping, gap. State arrays are
+    kappa; adh = (k_A, k_S, mu_0, A, B); cpl (nc - 1, 4) = stiffness, damping, gap, symmetric (0/1). State arrays are
     updated in place. Returns (n_records, last step, status)."""
     n = pk.shape[0]
     ndof = 2 * n
@@ -326,7 +326,7 @@ def railcar_train(
                     long_it_total += 1
                     for c in range(ncp):
                         dl = (s[c + 1] + 0.5 * dt * (V[c + 1] + Vn[c + 1])) - (s[c] + 0.5 * dt * (V[c] + Vn[c]))
-                        Pn[c] = coupler_force(cpl[c, 0], cpl[c, 1], cpl[c, 2], cpl_symmetric, dl, Vn[c + 1] - Vn[c])
+                        Pn[c] = coupler_force(cpl[c, 0], cpl[c, 1], cpl[c, 2], cpl[c, 3] > 0.5, dl, Vn[c + 1] - Vn[c])
                     for c in range(nc):
                         fsum[c] = 0.0
                     for j in range(nw):

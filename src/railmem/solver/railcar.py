@@ -40,8 +40,7 @@ class TrainArrays:
     kappa: np.ndarray  # (nw,) [N^(1/3)]
     adhesion: np.ndarray  # (5,) k_A, k_S, mu_0, A, B
     resistance: np.ndarray  # (3,) per kg
-    couplers: np.ndarray  # (nc - 1, 3) stiffness, damping, gap
-    symmetric_slack: bool = False
+    couplers: np.ndarray  # (nc - 1, 4) stiffness, damping, gap, symmetric slack (0/1)
 
     @property
     def n_cars(self) -> int:
@@ -175,7 +174,7 @@ def run_railcars(
             pk, fixed, mesh.x, newmark.beta, newmark.gamma, dt,
             Kinv, Mt, Ct, gt, train.hs, train.hr, train.Hf, train.hc, train.mass, train.resistance,
             r0, wheel_car, Kc, law.code, train.wheel_radius, train.wheel_inertia, train.brake_torque,
-            train.adhesion, train.kappa, train.couplers.reshape(-1, 3), train.symmetric_slack,
+            train.adhesion, train.kappa, train.couplers.reshape(-1, 4),
             float(irregularity[0]), float(irregularity[1]), irregularity_ramp, 1 if scheme == "implicit" else 0,
             tol, max_iter, passes, refresh, float(v0), stop_speed, n_settle - step0, t0, t0 + step0 * dt, n_local,
             rec_start_local, every, sel.astype(np.int64),

@@ -6,13 +6,17 @@ returns plain data (dicts of numpy arrays, lists, floats); nothing is plotted or
 Common set-up (thesis section 4.5.1): a 50 m moving domain, 0.25 m elements at the wheel graded to 1 m,
 the implicit coupling with dt = 5e-4 s (section 4.5.2), the Table 3.1 track with a damping ratio of 0.1,
 wheel and rail-head radii 0.46 m and 0.30 m, Poisson's ratio 0.3. Runs at constant speed settle for
-``SETTLE_S`` at their speed (irregularity on) and record ``RECORD_S`` afterwards; "jumping wheel" means the
+``SETTLE_S`` at their speed (the irregularity brought in over the core's default ``solver.irregularity_ramp``)
+and record ``RECORD_S`` afterwards; the DAF of runs that keep contact, or lose it once per period, changes by
+less than 0.1 % when both are made 2-4 times longer (docs/thesis-ch4.md). "Jumping wheel" means the
 contact force reaches zero at least once after the settling time. The wheel load W is varied as the thesis
 does, through the car-body mass, m1 = W/g - m2 - m3 (:meth:`SprungMass.with_wheel_load`).
 
 The speed profiles of Table 4.6 start from rest, accelerate at the printed rate until t1, cruise to t2 and
-decelerate to rest at t3 (:func:`railmem.longitudinal.profiles.three_phase`); they are run until t3 and the
-histories are split at t1 and t2 for the per-phase metrics (Figs. 4.10-4.12, Tables 4.7-4.8).
+decelerate at max_speed / (t3 - t2) (:func:`railmem.longitudinal.profiles.three_phase`); they are run until
+t3 and the histories are split at t1 and t2 for the per-phase metrics (Figs. 4.10-4.12, Tables 4.7-4.8).
+Case 1 as printed is not consistent (0.720 m/s^2 x 98 s = 70.56 m/s, not 70): it ends at 0.56 m/s at t3, which
+is why the runs end at t3 rather than at the halt.
 
 ``quick=True`` keeps the thesis's cells of every table but thins the grids of the figures.
 """
@@ -34,7 +38,8 @@ from ._runner import default_workers, run_many
 
 __all__ = [
     "SPEEDS", "LAWS", "WHEEL_LOADS", "DT", "SETTLE_S", "RECORD_S", "ProfileCase", "CASE_1", "CASE_2",
-    "constant_speed_scenario", "profile_scenario", "phase_windows", "phase_metrics", "run_constant",
+    "PHASES", "TABLE_4_7_AMPLITUDES", "TABLE_4_8_WAVELENGTHS",
+    "constant_speed_scenario", "profile_scenario", "phase_windows", "run_metrics", "phase_metrics", "run_constant",
     "wheelset_frequency",
     "fig4_5", "fig4_6", "fig4_7", "fig4_8", "table4_3", "table4_4", "table4_5", "table4_6", "fig4_9",
     "fig4_10", "fig4_11", "fig4_12", "table4_7", "table4_8", "reproduce",
