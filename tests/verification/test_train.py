@@ -45,7 +45,8 @@ def test_two_masses_closing_a_gap_match_the_hand_solution():
     assert P.max() == pytest.approx(v * np.sqrt(K * mu), rel=1e-3)
     assert ts[on[-1]] - ts[on[0]] == pytest.approx(np.pi * np.sqrt(mu / K), rel=2e-3)
     v1, v2 = sol.y[2, -1], sol.y[3, -1]
-    assert v1 == pytest.approx(2 * m2 * v / (m1 + m2), rel=1e-6) and v2 == pytest.approx((m2 - m1) * v / (m1 + m2), rel=1e-6)
+    assert v1 == pytest.approx(2 * m2 * v / (m1 + m2), rel=1e-6)
+    assert v2 == pytest.approx((m2 - m1) * v / (m1 + m2), rel=1e-6)
 
 
 TWO = {"train": {"cars": [{"preset": "locomotive"}, {"preset": "passenger"}]},
@@ -85,13 +86,13 @@ def test_coupler_force_is_zero_inside_the_gap(two_cars):
 
 
 def test_one_car_of_a_train_with_loose_couplers_is_the_single_railcar():
-    """With a symmetric 1 m slack the cars do not touch in 1.5 s of braking (they drift 0.3 m apart), the locomotive brakes as the single railcar of chapter 5: the cars
-    share the rail, but 25 m apart their deflection bowls do not overlap. Measured: speeds agree to 2.5e-5 m/s,
+    """With a symmetric 1 m slack the cars do not touch in 1.5 s of braking (they drift 0.3 m apart), and the
+    locomotive brakes as the single railcar of chapter 5: the cars share the rail, but 25 m apart their deflection bowls do not overlap. Measured: speeds agree to 2.5e-5 m/s,
     the locomotive's wheel loads to 1.3e-3 of the static load (the 95 m and 68.5 m domains are meshed
     differently under the wheels: the difference is the discretisation's, cf. the FEM's 3e-4 for a load
     between two nodes)."""
-    loose = {**TWO, "train": {**TWO["train"], "couplers": [{"stiffness": K, "damping": C, "gap": 1.0,
-                                                                "slack": "symmetric"}]},
+    cpl = [{"stiffness": K, "damping": C, "gap": 1.0, "slack": "symmetric"}]
+    loose = {**TWO, "train": {**TWO["train"], "couplers": cpl},
              "solver": {**TWO["solver"], "end": 1.5}}
     a = run(load_scenario(loose))
     single = {k: v for k, v in loose.items() if k != "train"}
