@@ -37,12 +37,21 @@ class Phase:
 
 
 def three_phase(max_speed: float, acceleration: float, t1: float, t2: float, t3: float) -> tuple[Phase, ...]:
-    """The three-phase profile of thesis Fig. 4.2 / Table 4.1: accelerate from rest until t1, cruise to t2,
-    decelerate to a halt at t3 (``acceleration`` is the magnitude [m/s^2], times [s])."""
+    """The three-phase profile of thesis Fig. 4.2 / Tables 4.1 and 4.6: accelerate from rest at
+    ``acceleration`` [m/s^2] until t1, cruise to t2, decelerate to a halt at t3 [s].
+
+    The deceleration is a t1 / (t3 - t2), so that the train does come to rest at t3 from the speed it reached.
+    The printed tables are rounded: Case 1 of Table 4.6 reaches 0.720 x 98 = 70.56 m/s, not the printed 70;
+    ``max_speed`` is only checked to within 2 %.
+    """
+    reached = acceleration * t1
+    if abs(reached - max_speed) > 0.02 * max_speed:
+        raise ScenarioError(f"three_phase: {acceleration:g} m/s^2 for {t1:g} s reaches {reached:g} m/s, "
+                            f"not {max_speed:g} m/s", key="motion.phases")
     return (
         Phase(duration=t1, acceleration=acceleration),
         Phase(duration=t2 - t1, acceleration=0.0),
-        Phase(duration=t3 - t2, acceleration=-max_speed / (t3 - t2)),
+        Phase(duration=t3 - t2, acceleration=-reached / (t3 - t2)),
     )
 
 

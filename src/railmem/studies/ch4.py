@@ -13,10 +13,9 @@ contact force reaches zero at least once after the settling time. The wheel load
 does, through the car-body mass, m1 = W/g - m2 - m3 (:meth:`SprungMass.with_wheel_load`).
 
 The speed profiles of Table 4.6 start from rest, accelerate at the printed rate until t1, cruise to t2 and
-decelerate at max_speed / (t3 - t2) (:func:`railmem.longitudinal.profiles.three_phase`); they are run until
-t3 and the histories are split at t1 and t2 for the per-phase metrics (Figs. 4.10-4.12, Tables 4.7-4.8).
-Case 1 as printed is not consistent (0.720 m/s^2 x 98 s = 70.56 m/s, not 70): it ends at 0.56 m/s at t3, which
-is why the runs end at t3 rather than at the halt.
+decelerate from the speed reached to rest at t3 (:func:`railmem.longitudinal.profiles.three_phase`); they are
+run until t3 and the histories are split at t1 and t2 for the per-phase metrics (Figs. 4.10-4.12, Tables
+4.7-4.8). Case 1 as printed reaches 0.720 m/s^2 x 98 s = 70.56 m/s, not the printed 70 m/s.
 
 ``quick=True`` keeps the thesis's cells of every table but thins the grids of the figures.
 """

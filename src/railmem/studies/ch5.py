@@ -248,7 +248,8 @@ def fig5_6(quick: bool = False, workers: int | None = None) -> dict[str, Any]:
     """
     sw = sweep(SPEEDS, _grid(quick), "dry", workers)
     return {"speeds_m_s": sw["speeds_m_s"], "torque_Nm": sw["torque_Nm"],
-            "trailing": _wheel(sw["sliding_duration_s"], TRAILING), "leading": _wheel(sw["sliding_duration_s"], LEADING),
+            "trailing": _wheel(sw["sliding_duration_s"], TRAILING),
+            "leading": _wheel(sw["sliding_duration_s"], LEADING),
             "trailing_onset_s": _wheel(sw["sliding_onset_s"], TRAILING),
             "leading_onset_s": _wheel(sw["sliding_onset_s"], LEADING),
             "braking_time_s": sw["braking_time_s"]}
