@@ -37,7 +37,44 @@ def parser() -> argparse.ArgumentParser:
     q.add_argument("--resolution", type=float, default=100.0, help="bracket width at the end [N m] (100)")
     q.add_argument("--workers", type=int, default=None, help="parallel runs (default: every core)")
     q.add_argument("--set", dest="sets", action="append", default=[], metavar="KEY=VALUE")
+    w = sub.add_parser("sweep", help="the cartesian product of --vary values, on Dask, resumable")
+    w.add_argument("scenario", help="base scenario TOML file")
+    w.add_argument("--vary", action="append", required=True, metavar="KEY=V1,V2,...",
+                   help="a dotted key and its values (each parsed like a --set value); repeat for more keys")
+    w.add_argument("--out", required=True, help="folder of the sweep: one sub-folder per case, and sweep.csv")
+    w.add_argument("--cluster", default=None, metavar="local:N | tcp://host:port",
+                   help="a local cluster of N worker processes (default: one per core) or a Dask scheduler")
+    w.add_argument("--set", dest="sets", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a field of the base scenario by dotted path")
     return p
+
+
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from .studies.sweep import run_sweep
+
+    bar = None
+
+    def progress(finished: int, total: int) -> None:
+        nonlocal bar
+        if bar is None:
+            from tqdm import tqdm
+
+            bar = tqdm(total=total, initial=finished, unit="case", desc="sweep", file=sys.stderr,
+                       dynamic_ncols=True)
+        else:
+            bar.update(finished - bar.n)
+
+    try:
+        summary = run_sweep(args.scenario, args.vary, args.out, cluster=args.cluster, sets=args.sets,
+                            progress=progress)
+    finally:
+        if bar is not None:
+            bar.close()
+    for row in summary.rows:
+        if row["status"] == "error":
+            print(f"railmem: case {row['case']} failed: {row['message']}", file=sys.stderr)
+    print(f"  {summary}")
+    return 1 if summary.failed else 0
 
 
 def _cmd_torques(args: argparse.Namespace) -> int:
@@ -113,7 +150,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
 def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
-        return {"run": _cmd_run, "modes": _cmd_modes, "torques": _cmd_torques}[args.command](args)
+        return {"run": _cmd_run, "modes": _cmd_modes, "torques": _cmd_torques,
+                "sweep": _cmd_sweep}[args.command](args)
     except ScenarioError as err:
         print(f"railmem: {err}", file=sys.stderr)
         return 2

@@ -10,7 +10,6 @@ import numpy as np
 from ._validate import ScenarioError
 from .longitudinal.profiles import Phase, halt_time, phase_table
 from .results.metrics import (
-    daf,
     exciting_frequency,
     force_factor,
     lock_intervals,
@@ -140,6 +139,18 @@ def run(scenario: Scenario, progress=None) -> Result:
     return Result(dataset=ds, summary=_summary(h, static, s, is_train), status=h.status, scenario_toml=toml)
 
 
+def _wheel_contact(h: History, j: int, static_load: float) -> dict:
+    """Contact metrics of wheel j: DAF, extreme forces and loss of contact over every step after the settling
+    phase (the kernel's running statistics), and the loss intervals seen in the recorded samples."""
+    fmax, fmin, lost = h.extra["contact_stats"][j]
+    if not np.isfinite(fmax):  # no step after the settling phase
+        return {"daf": None, "contact_lost": None, "max_contact_force_N": None, "min_contact_force_N": None,
+                "contact_loss_time_s": None, "contact_loss_intervals_s": []}
+    return {"daf": float(fmax / static_load), "contact_lost": bool(lost > 0), "max_contact_force_N": float(fmax),
+            "min_contact_force_N": float(fmin), "contact_loss_time_s": float(lost * h.extra["dt"]),
+            "contact_loss_intervals_s": [list(iv) for iv in loss_intervals(h.time, h.load_force[j])]}
+
+
 def _summary(h: History, static: np.ndarray, s: Scenario, is_train: bool) -> dict:
     """summary.json: fields that do not apply to the model are null."""
     wheels = []
@@ -150,12 +161,8 @@ def _summary(h: History, static: np.ndarray, s: Scenario, is_train: bool) -> dic
                  "sliding_onset_s": None, "sliding_duration_s": None,
                  "max_rail_deflection_m": float(np.max(np.abs(h.rail_at_load[i]))) if h.time.size else None}
         if is_train and h.time.size:
-            f = h.load_force[i]
-            intervals = loss_intervals(h.time, f)
-            entry.update({"daf": float(daf(f, w)), "contact_lost": bool(intervals), "max_contact_force_N":
-                          float(f.max()), "min_contact_force_N": float(f.min()),
-                          "contact_loss_intervals_s": [list(iv) for iv in intervals]})
-            lost_any |= bool(intervals)
+            entry.update(_wheel_contact(h, i, w))
+            lost_any |= entry["contact_lost"]
             dafs.append(entry["daf"])
         wheels.append(entry)
     fe = None
@@ -167,8 +174,8 @@ def _summary(h: History, static: np.ndarray, s: Scenario, is_train: bool) -> dic
         "braking_time_s": None,
         "braking_distance_m": None,
         "max_deceleration_m_s2": max_deceleration(h.acceleration),
-        "daf_max": max(dafs) if dafs else None,
-        "contact_lost": lost_any if is_train and h.time.size else None,
+        "daf_max": max(dafs) if dafs and dafs[0] is not None else None,
+        "contact_lost": lost_any if dafs and dafs[0] is not None else None,
         "wheels": wheels,
         "couplers": [],
         "exciting_frequency_hz": fe,
@@ -333,22 +340,18 @@ def _railcar_summary(h: History, whole, s: Scenario) -> dict:
     dafs, lost_any = [], False
     dt_rec = float(np.median(np.diff(t))) if t.size > 1 else 0.0
     for j in range(whole.n_wheels):
-        f = h.load_force[j]
         w = float(whole.static_wheel_load[j])
-        intervals = loss_intervals(t, f) if t.size else []
         locked = om[j] <= 0.0
         intervals_locked = lock_intervals(t, locked)
         onset = sliding_onset(t, locked, h.speed[int(whole.wheel_car[j])], s.motion.initial_speed)
         duration = float(np.count_nonzero(locked) * dt_rec) if t.size else 0.0
-        d = float(daf(f, w)) if t.size else None
-        dafs.append(d)
-        lost_any |= bool(intervals)
+        contact = _wheel_contact(h, j, w)
+        dafs.append(contact["daf"])
+        lost_any |= bool(contact["contact_lost"])
         wheels.append({"car": int(whole.wheel_car[j]), "position": int(whole.wheel_position[j]), "static_load_N": w,
-                       "daf": d, "contact_lost": bool(intervals), "sliding_onset_s": onset,
+                       "daf": contact["daf"], "contact_lost": contact["contact_lost"], "sliding_onset_s": onset,
                        "sliding_duration_s": duration, "lock_intervals_s": intervals_locked,
-                       "max_contact_force_N": float(f.max()) if t.size else None,
-                       "min_contact_force_N": float(f.min()) if t.size else None,
-                       "contact_loss_intervals_s": [list(iv) for iv in intervals]})
+                       **{k: v for k, v in contact.items() if k not in ("daf", "contact_lost")}})
     P = h.extra["coupler_force"]
     couplers = [{"max_tension_N": float(max(0.0, P[c].max())) if P.shape[1] else 0.0,
                  "max_compression_N": float(max(0.0, -P[c].min())) if P.shape[1] else 0.0}
@@ -360,7 +363,7 @@ def _railcar_summary(h: History, whole, s: Scenario) -> dict:
         "braking_distance_m": float(h.travel[0, -1]) if halted else None,
         "max_deceleration_m_s2": max_deceleration(h.acceleration[:, t >= 0] if t.size else h.acceleration),
         "daf_max": max(dafs) if dafs and dafs[0] is not None else None,
-        "contact_lost": lost_any if t.size else None,
+        "contact_lost": lost_any if dafs and dafs[0] is not None else None,
         "wheels": wheels, "couplers": couplers,
         "final_time_s": float(t[-1]) if t.size else 0.0,
         "final_speed_m_s": float(h.speed[0, -1]) if t.size else None,

@@ -27,7 +27,7 @@ from ..wheelrail._laws import ramp as _ramp
 from ._kernels import hermite_n
 from ._track import N_FAC, _back, factor_forward, factor_only, history_rhs, resolve
 
-__all__ = ["coupled_vertical", "STATUS_NOT_CONVERGED"]
+__all__ = ["coupled_vertical", "contact_stats", "STATUS_NOT_CONVERGED"]
 
 STATUS_NOT_CONVERGED = 3
 _OPTS = dict(cache=True, fastmath={"contract", "arcp", "reassoc", "nsz"}, nogil=True)
@@ -76,13 +76,25 @@ def _solve_small(A, b, n):  # pragma: no cover - compiled
 
 
 @njit(**_OPTS)
+def contact_stats(F, fstat):  # pragma: no cover - compiled
+    """Every step's contact forces into (max [N], min [N], steps without contact) per wheel."""
+    for j in range(F.size):
+        if F[j] > fstat[j, 0]:
+            fstat[j, 0] = F[j]
+        if F[j] < fstat[j, 1]:
+            fstat[j, 1] = F[j]
+        if F[j] <= 0.0:
+            fstat[j, 2] += 1.0
+
+
+@njit(**_OPTS)
 def coupled_vertical(
     pk, fixed_frame, mesh_x, beta, gamma, dt,
     Kinv, Mt, Ct, gt, wheel_dof, wheel_r, law, Kc, irr_a, irr_l, irr_ramp,
     scheme, tol, max_iter,
     table, t0, n_steps, rec_start, every, snap_steps,
     z, zd, zdd, u, ud, udd, F,
-    out_t, out_s, out_v, out_a, out_F, out_yr, out_u, snaps, snap_s, info,
+    out_t, out_s, out_v, out_a, out_F, out_yr, out_u, snaps, snap_s, info, fstat,
 ):  # pragma: no cover - compiled
     """Train + rail time loop with prescribed motion ``table``; returns (n_records, last step, status).
 
@@ -90,7 +102,8 @@ def coupled_vertical(
     at x = s + r). Kinv: inverse of the train's effective Newmark matrix; Mt (diagonal), Ct: train mass
     and damping; gt: gravity forces; wheel_dof: train DOF of each wheel; wheel_r: wheel positions in the
     moving frame [m]; law/Kc: contact law and constant per wheel; irr_a/irr_l: irregularity [m].
-    info receives (total contact iterations, largest per step).
+    info receives (total contact iterations, largest per step); fstat (n_w, 3) the contact forces' maximum,
+    minimum and the number of steps without contact, over every step from ``rec_start`` on.
     """
     n = pk.shape[0]
     ndof = 2 * n
@@ -308,6 +321,8 @@ def coupled_vertical(
                 bad = True
         if bad:
             status = 2
+        if step >= rec_start:
+            contact_stats(F, fstat)
     info[0] = total_it
     info[1] = worst_it
     return n_rec, step, status

@@ -28,7 +28,7 @@ from ..wheelrail._laws import (
     polach_adhesion_dw,
 )
 from ..wheelrail._laws import ramp as _ramp
-from ._coupled import _locate, _solve_small
+from ._coupled import _locate, _solve_small, contact_stats
 from ._kernels import hermite_n
 from ._track import N_FAC, _back, factor_forward, factor_only, history_rhs, resolve
 
@@ -94,7 +94,7 @@ def railcar_train(
     irr_a, irr_l, irr_ramp, scheme, tol, max_iter, passes, refresh,
     v0, stop_speed, n_settle, t_start, t0, n_steps, rec_start, every, snap_steps,
     z, zd, zdd, u, ud, udd, F, s, V, acc, om, fa, Pc,
-    out_t, out_s, out_v, out_a, out_F, out_f, out_om, out_yr, out_u, out_P, snaps, snap_s, info,
+    out_t, out_s, out_v, out_a, out_F, out_f, out_om, out_yr, out_u, out_P, snaps, snap_s, info, fstat,
 ):  # pragma: no cover - compiled
     """Railcars (nc) braking on the rail; see the module docstring. Arrays per car: Kinv (nc, 10, 10),
     Mt, gt, hs, hr, hc (nc, 10), Ct (nc, 10, 10), Hf (nc, 10, 4), mass (nc,) [kg]; res (3,) Davis
@@ -389,6 +389,8 @@ def railcar_train(
             fa[j] = fan[j]
         for c in range(ncp):
             Pc[c] = Pn[c]
+        if step > n_settle:
+            contact_stats(F, fstat)
         if bad or not math.isfinite(V[0]):
             status = 2
         elif halted and status == 0:

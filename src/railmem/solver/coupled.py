@@ -171,6 +171,7 @@ def run_coupled(
     snaps = np.zeros((snap_steps.size, mesh.n_dof))
     snap_s = np.zeros(snap_steps.size)
     info = np.zeros(2, dtype=np.int64)
+    fstat = np.tile([-np.inf, np.inf, 0.0], (nw, 1))
     wall_setup = _time.perf_counter()
     n_rec, steps, status = coupled_vertical(
         pk, fixed, mesh.x, newmark.beta, newmark.gamma, grid.dt,
@@ -180,7 +181,7 @@ def run_coupled(
         tol, max_iter,
         table, grid.t0, grid.n_steps, grid.rec_start, grid.every, snap_steps,
         z, zd, zdd, u, ud, udd, F,
-        out["t"], out["s"], out["v"], out["a"], out_F, out_y, out_u, snaps, snap_s, info,
+        out["t"], out["s"], out["v"], out["a"], out_F, out_y, out_u, snaps, snap_s, info, fstat,
     )
     wall = _time.perf_counter() - wall0
     n_snap = int(np.searchsorted(snap_steps, steps, side="right")) if status >= 2 else snap_steps.size
@@ -199,7 +200,8 @@ def run_coupled(
         r=r, snapshot_times=grid.snapshot_times[:n_snap], snapshots=prof, status=_STATUS[status],
         steps=int(steps), wall_time_s=wall, method=method, n_dof=mesh.n_dof,
         extra={"train_dofs": out_u[:, :n_rec], "contact_iterations": int(info[0]), "max_iterations": int(info[1]),
-               "stop_reason": reason, "setup_time_s": wall_setup - wall0},
+               "stop_reason": reason, "setup_time_s": wall_setup - wall0, "contact_stats": fstat,
+               "dt": grid.dt},
     )
 
 

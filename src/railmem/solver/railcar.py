@@ -151,6 +151,7 @@ def run_railcars(
     snaps, snap_s = [], []
     info = np.zeros(3, dtype=np.int64)
     info_tot = np.zeros(3, dtype=np.int64)
+    fstat = np.tile([-np.inf, np.inf, 0.0], (nw, 1))
     step0 = 0
     status = 0
     chunk_steps = max(1, int(round(chunk / dt)))
@@ -179,7 +180,7 @@ def run_railcars(
             tol, max_iter, passes, refresh, float(v0), stop_speed, n_settle - step0, t0, t0 + step0 * dt, n_local,
             rec_start_local, every, sel.astype(np.int64),
             z, zd, zdd, u, ud, udd, F, s, V, acc, om, fa, Pc,
-            o["t"], o_s, o_v, o_a, o_F, o_f, o_om, o_yr, o_u, o_P, sn, sn_s, info,
+            o["t"], o_s, o_v, o_a, o_F, o_f, o_om, o_yr, o_u, o_P, sn, sn_s, info, fstat,
         )
         a = 1 if skip0 else 0
         for k, arr in zip(("t", "s", "v", "a", "F", "f", "om", "yr", "u", "P"),
@@ -223,5 +224,6 @@ def run_railcars(
         extra={"adhesion_force": cat("f"), "wheel_angular_speed": cat("om"), "train_dofs": cat("u"),
                "coupler_force": -cat("P"), "contact_iterations": int(info_tot[0]),
                "max_iterations": int(info_tot[1]), "longitudinal_iterations": int(info_tot[2]),
-               "stop_reason": reason, "halt_time_s": float(t0 + step0 * dt) if status == 1 else None},
+               "stop_reason": reason, "halt_time_s": float(t0 + step0 * dt) if status == 1 else None,
+               "contact_stats": fstat, "dt": dt},
     )
