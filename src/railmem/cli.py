@@ -153,7 +153,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return {"run": _cmd_run, "modes": _cmd_modes, "torques": _cmd_torques,
                 "sweep": _cmd_sweep}[args.command](args)
     except ScenarioError as err:
-        print(f"railmem: {err}", file=sys.stderr)
+        print("railmem: " + " ".join(str(err).split()), file=sys.stderr)  # always one line
         return 2
 
 

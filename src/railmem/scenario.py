@@ -359,6 +359,11 @@ def _type_name(tp: Any) -> str:
     return {float: "a number", int: "a whole number", str: "a string", bool: "true/false"}.get(tp, str(tp))
 
 
+def _k(key: Any) -> str:
+    """A key as it can be printed on one line (quoted when it is not a plain name)."""
+    return key if isinstance(key, str) and key.isidentifier() else repr(key)
+
+
 def _build(cls: type, data: Any, path: str, base: Any = None) -> Any:
     """Build the frozen dataclass ``cls`` from a mapping, naming fields by their TOML ``path``."""
     if not isinstance(data, dict):
@@ -369,7 +374,7 @@ def _build(cls: type, data: Any, path: str, base: Any = None) -> Any:
     for key, value in data.items():
         if key not in names:
             allowed = ", ".join(n for n in names if n != "model")
-            raise ScenarioError(f"{path}.{key} is not a known key; allowed: {allowed}", key=f"{path}.{key}")
+            raise ScenarioError(f"{path}.{_k(key)} is not a known key; allowed: {allowed}", key=f"{path}.{_k(key)}")
         ok, v = _type_ok(value, hints[key])
         if not ok:
             raise ScenarioError(f"{path}.{key} = {value!r}: must be {_type_name(hints[key])}", key=f"{path}.{key}")
@@ -428,7 +433,7 @@ def scenario_from_dict(data: dict[str, Any]) -> Scenario:
                 kwargs[key] = _build(_SECTIONS[key], value, key)
         else:
             allowed = ", ".join(["title", "train", *_SECTIONS])
-            raise ScenarioError(f"{key} is not a known section; allowed: {allowed}", key=key)
+            raise ScenarioError(f"{_k(key)} is not a known section; allowed: {allowed}", key=_k(key))
     try:
         return Scenario(**kwargs)
     except ScenarioError:
@@ -440,8 +445,8 @@ def _build_train(value: Any) -> TrainSpec:
         raise ScenarioError("train must be a table with cars and couplers", key="train")
     unknown = set(value) - {"cars", "couplers"}
     if unknown:
-        raise ScenarioError(f"train.{sorted(unknown)[0]} is not a known key; allowed: cars, couplers",
-                            key=f"train.{sorted(unknown)[0]}")
+        bad = _k(sorted(unknown, key=str)[0])
+        raise ScenarioError(f"train.{bad} is not a known key; allowed: cars, couplers", key=f"train.{bad}")
     cars_raw = value.get("cars", [{}])
     cpl_raw = value.get("couplers", [])
     if not isinstance(cars_raw, list):

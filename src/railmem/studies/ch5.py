@@ -55,6 +55,8 @@ ZERO_TORQUE_DURATION = 5.0
 TRAILING, LEADING = 4, 1
 #: torque of Fig. 5.3 (MEM vs FEM) and Fig. 5.4 (histories) [N m]
 FIG5_3_TORQUE, FIG5_4_TORQUE = 25.0e3, 11.0e3
+#: Fig. 5.4(b): the window [s] after the brakes in which the mean deceleration peaks before it settles
+EARLY_S = 2.0
 #: bisection brackets [N m] of the optimal and critical torques (the thesis's optimal torques are 6-11 kN m)
 LIMIT_BRACKETS = {"dry": (4.0e3, 25.0e3), "wet": (2.0e3, 25.0e3)}
 #: metrics of the braking runs done in this process, keyed by (speed, torque, condition): the tables and
@@ -158,12 +160,15 @@ def sliding_order(onset: np.ndarray) -> list[int]:
 
 
 # ------------------------------------------------------------------------------------------- Table 5.3
-def table5_3(quick: bool = False, workers: int | None = None) -> dict[str, Any]:
+def table5_3(quick: bool = False, workers: int | None = None, *,
+             torques: Sequence[float] | None = None) -> dict[str, Any]:
     """Table 5.3 at 70 m/s, dry: braking time t_b [s] and t_s [s] per wheel position 1..4 for each torque.
 
-    Also the braking distance [m], which wheels slide, and the order of their t_s. ``quick`` leaves out 1 kN m.
+    Also the braking distance [m], which wheels slide, and the order of their t_s. ``quick`` leaves out 1 kN m;
+    ``torques`` [N m] picks other rows.
     """
-    torques = tuple(t for t in TABLE_5_3_TORQUES if not (quick and t < 2.0e3))
+    if torques is None:
+        torques = tuple(t for t in TABLE_5_3_TORQUES if not (quick and t < 2.0e3))
     sw = sweep((70.0,), torques, "dry", workers)
     onset = sw["sliding_onset_s"][0]
     return {"speed_m_s": 70.0, "condition": "dry", "torque_Nm": sw["torque_Nm"],
@@ -212,7 +217,9 @@ def fig5_4(quick: bool = False, workers: int | None = None) -> dict[str, Any]:
     """Histories at 11 kN m, 70 m/s, dry: wheel angular speeds [rad/s] (positions 1..4), train speed [m/s] and
     deceleration [m/s^2], with its running mean over ``mean_window_s`` (the "mean deceleration" of the text).
 
-    ``quick`` keeps every 5th record (10 ms); the metrics are from the 2 ms records either way.
+    Numbers of the text's description: the peak of the mean in the first ``EARLY_S`` after the brakes, the mean
+    deceleration on the plateau (from 2 s after the last wheel locks to 2 s before the halt), and the mean at
+    the halt. ``quick`` keeps every 5th record (10 ms); the metrics are from the 2 ms records either way.
     """
     res = run_many([braking_scenario(FIG5_4_TORQUE, 70.0, "dry")], workers)[0]
     ds = res.dataset
@@ -223,6 +230,7 @@ def fig5_4(quick: bool = False, workers: int | None = None) -> dict[str, Any]:
     m = braking_metrics(res, 70.0)
     last_lock = np.nanmax(m["sliding_onset_s"]) if np.isfinite(m["sliding_onset_s"]).any() else 0.0
     plateau = (t > last_lock + 2.0) & (t < m["braking_time_s"] - 2.0)
+    early = t < EARLY_S
     step = 5 if quick else 1
     return {
         "torque_Nm": FIG5_4_TORQUE, "speed_m_s": 70.0, "time": t[::step], "speed": ds.speed.values[0, ::step],
@@ -230,8 +238,10 @@ def fig5_4(quick: bool = False, workers: int | None = None) -> dict[str, Any]:
         "wheel_angular_speed": ds.wheel_angular_speed.values[:, ::step],
         "wheel_radius_m": 0.46, "braking_time_s": m["braking_time_s"], "braking_distance_m": m["braking_distance_m"],
         "sliding_onset_s": m["sliding_onset_s"], "lock_intervals_s": m["lock_intervals_s"],
-        "peak_mean_deceleration_m_s2": float(mean.max()), "peak_mean_deceleration_time_s": float(t[mean.argmax()]),
+        "early_peak_mean_deceleration_m_s2": float(mean[early].max()),
+        "early_peak_time_s": float(t[early][mean[early].argmax()]),
         "plateau_deceleration_m_s2": float(decel[plateau].mean()) if plateau.any() else float("nan"),
+        "final_mean_deceleration_m_s2": float(mean[-1]),
         "max_deceleration_m_s2": m["max_deceleration_m_s2"],
     }
 
