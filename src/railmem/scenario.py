@@ -202,7 +202,8 @@ class SolverSpec:
 
 @dataclass(frozen=True, slots=True, kw_only=True)
 class OutputSpec:
-    """What is kept. ``every``: keep every n-th step (>= 1); ``snapshot_times`` [s] after the start."""
+    """What is kept. ``every``: keep every n-th step (>= 1); ``snapshot_times`` [s] after the start (those after
+    the end of the run, or after the halt, are not taken)."""
 
     every: int = 10
     snapshot_times: tuple[float, ...] = (0.5, 1.0)
@@ -254,10 +255,6 @@ def _check_consistency(s: Scenario) -> None:
             if isinstance(i, bool) or not isinstance(i, int) or not 0 <= i < len(s.train.cars):
                 raise err(f"motion.braked_cars contains {i!r}: car indices go from 0 to {len(s.train.cars) - 1}",
                           key="motion.braked_cars")
-    end = s.solver.end
-    if s.output.snapshot_times and not isinstance(end, str) and max(s.output.snapshot_times) > end:
-        raise err(f"output.snapshot_times: {max(s.output.snapshot_times):g} s is after the end of the run "
-                  f"(solver.end = {s.solver.end:g} s)", key="output.snapshot_times")
     # the domain must hold the train with room ahead
     r = _train_positions(s)
     extent = max(r) - min(r)
