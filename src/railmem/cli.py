@@ -67,6 +67,13 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     try:
         summary = run_sweep(args.scenario, args.vary, args.out, cluster=args.cluster, sets=args.sets,
                             progress=progress)
+    except KeyboardInterrupt:
+        if bar is not None:
+            bar.close()
+            bar = None
+        print("railmem: sweep interrupted; finished cases are kept, run the same sweep again to resume",
+              file=sys.stderr)
+        return 130
     finally:
         if bar is not None:
             bar.close()

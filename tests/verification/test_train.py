@@ -87,7 +87,8 @@ def test_coupler_force_is_zero_inside_the_gap(two_cars):
 
 def test_one_car_of_a_train_with_loose_couplers_is_the_single_railcar():
     """With a symmetric 1 m slack the cars do not touch in 1.5 s of braking (they drift 0.3 m apart), and the
-    locomotive brakes as the single railcar of chapter 5: the cars share the rail, but 25 m apart their deflection bowls do not overlap. Measured: speeds agree to 2.5e-5 m/s,
+    locomotive brakes as the single railcar of chapter 5: the cars share the rail, but 25 m apart their
+    deflection bowls do not overlap. Measured: speeds agree to 2.5e-5 m/s,
     the locomotive's wheel loads to 1.3e-3 of the static load (the 95 m and 68.5 m domains are meshed
     differently under the wheels: the difference is the discretisation's, cf. the FEM's 3e-4 for a load
     between two nodes)."""

@@ -22,6 +22,14 @@ class Result:
     status: Status
     scenario_toml: str
 
+    @property
+    def plot(self):
+        """Quick-look plots: ``result.plot.contact_force()``, ``.speed()``, ``.wheel_angular_speed()``,
+        ``.adhesion_force()``, ``.acceleration()``, ``.coupler_force()``, ``.rail_deflection()``."""
+        from .plot import ResultPlots
+
+        return ResultPlots(self.dataset)
+
     def __repr__(self) -> str:
         s = self.summary
         return (f"Result(status={self.status.value}, steps={s.get('steps')}, "

@@ -334,7 +334,7 @@ def _client(kind: str, arg: int | str, pending: int) -> Iterator[Any]:
         raise ScenarioError("railmem sweep needs Dask: pip install 'railmem[dask]'") from None
     if kind == "address":
         try:
-            client = Client(arg, timeout=30)
+            client = Client(arg, timeout=10)
         except (OSError, TimeoutError) as e:
             raise ScenarioError(f"--cluster {arg}: cannot connect to the Dask scheduler ({_one_line(e)})") from None
         with client:
