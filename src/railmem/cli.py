@@ -139,12 +139,45 @@ def _print_summary(summary: dict, out: Path) -> None:
     print(f"  written to {out}/result.nc and {out}/summary.json")
 
 
+class _Progress:
+    """A one-line progress bar on stderr (terminals only), shown once a run has taken more than a second."""
+
+    def __init__(self, initial_speed: float, end: float | None) -> None:
+        import time
+
+        self.t0 = time.perf_counter()
+        self.v0 = max(initial_speed, 1e-9)
+        self.end = end
+        self.shown = False
+
+    def __call__(self, t: float, speed: float) -> None:
+        import time
+
+        if not sys.stderr.isatty() or time.perf_counter() - self.t0 < 1.0:
+            return
+        done = t / self.end if self.end else 1.0 - speed / self.v0
+        done = min(max(done, 0.0), 1.0)
+        bar = "#" * int(30 * done)
+        sys.stderr.write(f"\r  [{bar:<30}] t = {t:7.2f} s  speed {speed:6.2f} m/s")
+        sys.stderr.flush()
+        self.shown = True
+
+    def close(self) -> None:
+        if self.shown:
+            sys.stderr.write("\n")
+
+
 def _cmd_run(args: argparse.Namespace) -> int:
     from . import load_scenario, run, write_result
     from .solver.history import Status
 
     scenario = load_scenario(args.scenario, args.sets)
-    result = run(scenario)
+    end = scenario.solver.end
+    progress = _Progress(scenario.motion.initial_speed, None if end == "halt" else float(end))
+    try:
+        result = run(scenario, progress=progress)
+    finally:
+        progress.close()
     out = write_result(result, args.out)
     _print_summary(result.summary, out)
     if result.status is Status.DIVERGED:
