@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
 
-.PHONY: run test bench lint clean
+.PHONY: run test bench lint docs clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -22,6 +22,9 @@ test: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run.py --out docs/performance.md
+
+docs: $(STAMP)
+	$(BIN)/python -c "from railmem.scenario import scenario_reference as r; open('docs/scenario-reference.md', 'w').write(r())"
 
 lint: $(STAMP)
 	$(BIN)/python -m ruff check src tests benchmarks examples

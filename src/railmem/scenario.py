@@ -32,7 +32,7 @@ from .wheelrail.polach import Adhesion
 __all__ = [
     "Scenario", "MeshSpec", "TrainSpec", "Motion", "SolverSpec", "OutputSpec", "ScenarioError",
     "load_scenario", "scenario_from_dict", "scenario_to_dict", "scenario_to_toml", "apply_sets",
-    "replace_path", "CAR_MODELS", "domain_length",
+    "replace_path", "CAR_MODELS", "domain_length", "scenario_reference",
 ]
 
 CAR_MODELS: dict[str, type] = {"moving_load": MovingLoad, "sprung_mass": SprungMass, "railcar": Railcar}
@@ -564,3 +564,41 @@ def _set_in(d: Any, keys: list[str], value: Any) -> Any:
     else:
         d[keys[0]] = value if len(keys) == 1 else _set_in(d.setdefault(keys[0], {}), keys[1:], value)
     return d
+
+
+def scenario_reference() -> str:
+    """docs/scenario-reference.md, generated from the dataclasses (a test keeps the file up to date)."""
+    import inspect
+
+    lines = ["# Scenario reference", "", "Generated from the dataclasses by `railmem.scenario.scenario_reference()`; "
+             "every number is SI. Missing keys take the defaults below (the thesis's values).", ""]
+    sections = [("(top level)", None), *_SECTIONS.items()]
+    for name, cls in sections:
+        if cls is None:
+            lines += ["## title", "", "`title` (string): free text, default empty.", ""]
+            continue
+        lines += [f"## [{name}]", "", "```text", inspect.cleandoc(cls.__doc__ or ""), "```", ""]
+        lines += _field_table(cls)
+    for model, cls in CAR_MODELS.items():
+        lines += [f"## [[train.cars]] model = \"{model}\"", "", "```text", inspect.cleandoc(cls.__doc__ or ""), "```",
+                  ""]
+        lines += _field_table(cls, skip=("model",))
+    for title, cls in (("[[train.couplers]]", Coupler), ("motion.phases (list of tables)", Phase)):
+        lines += [f"## {title}", "", "```text", inspect.cleandoc(cls.__doc__ or ""), "```", ""] + _field_table(cls)
+    return "\n".join(lines) + "\n"
+
+
+def _field_table(cls: type, skip: tuple[str, ...] = ()) -> list[str]:
+    hints = typing.get_type_hints(cls)
+    rows = ["| key | type | default |", "|---|---|---|"]
+    for f in dataclasses.fields(cls):
+        if f.name in skip or f.name == "phases" or f.name == "cars" or f.name == "couplers":
+            continue
+        if f.default is not dataclasses.MISSING:
+            default = f.default
+        elif f.default_factory is not dataclasses.MISSING:  # type: ignore[misc]
+            default = "(section)"
+        else:
+            default = "(required)"
+        rows.append(f"| `{f.name}` | {_type_name(hints[f.name])} | `{default!r}` |")
+    return [*rows, ""]

@@ -94,3 +94,10 @@ def test_domain_length_defaults_follow_the_thesis():
     assert domain_length(load_scenario(four)) == 145.0
     assert domain_length(load_scenario({"train": {"cars": [{"model": "sprung_mass"}]},
                                         "motion": {"kind": "constant"}, "solver": {"end": 1.0}})) == 50.0
+
+
+def test_scenario_reference_is_up_to_date():
+    """docs/scenario-reference.md is generated from the dataclasses; regenerate it with `make docs`."""
+    from railmem.scenario import scenario_reference
+
+    assert (ROOT / "docs" / "scenario-reference.md").read_text() == scenario_reference()
