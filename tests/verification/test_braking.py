@@ -21,7 +21,7 @@ def test_rigid_body_braking_time_on_a_smooth_rail():
     """Torque well below adhesion on a smooth rail: the braking time is the solution of
     (M + 4 J_w / R^2) s'' = -4 T_b / R - F_r(s') (the issue's check), to 0.5 %.
 
-    Measured: 0.06 % (the creep of the rolling wheels and the pitch exchange make the rest)."""
+    Measured: 60.4552 s vs 60.4554 s, 2.6e-6 relative (the rolling wheels' creep makes the rest)."""
     T = 4.0e3
     s = scenario(irregularity={"kind": "smooth"}, motion={"braking_torque": T})
     res = run(s)

@@ -107,7 +107,7 @@ def test_one_car_of_a_train_with_loose_couplers_is_the_single_railcar():
 
 def test_two_car_mem_matches_fem():
     """Thesis Fig. 6.5: locomotive + passenger car, 25 kN m: rail profiles 0.5 s and 1.0 s after the brakes,
-    MEM (95 m domain) vs the fixed-frame FEM within 2 % of the peak. Measured: 2e-4."""
+    MEM (95 m domain) vs the fixed-frame FEM within 2 % of the peak. Measured: 2.0e-4 and 1.7e-4."""
     base = {"train": TWO["train"], "motion": {"braking_torque": 25e3}, "solver": {"end": 1.0, "settle_time": 0.5},
             "output": {"every": 50, "snapshot_times": [0.5, 1.0]}}
     m = run(load_scenario(base))

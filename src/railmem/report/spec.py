@@ -119,8 +119,8 @@ def numeric_row(label: str, railmem: float, thesis: float, *, rel: float | None 
         return Row(label, railmem, thesis, None, False, note or "not a finite value")
     d = float(railmem) - float(thesis)
     ok = (abs_ is not None and abs(d) <= abs_) or (rel is not None and abs(d) <= rel * abs(float(thesis)))
-    rel_text = f" ({d / thesis:+.2%})" if thesis else ""
-    return Row(label, float(railmem), float(thesis), d, bool(ok), note or rel_text.strip(" ()"))
+    parts = [f"{d / thesis:+.2%}"] if thesis else []
+    return Row(label, float(railmem), float(thesis), d, bool(ok), "; ".join(parts + ([note] if note else [])))
 
 
 def rounded_row(label: str, railmem: float, thesis: float, decimals: int, note: str = "") -> Row:
