@@ -146,7 +146,7 @@ class SolverSpec:
     beta, gamma : float Newmark's parameters (1/4, 1/2: constant average acceleration).
     fem_pad : float     extra rail [m] at each end of the FEM domain beyond the moving domain's extents (0).
     contact_tolerance : float  convergence of the contact forces within a step, relative to the static
-                        wheel load (1e-8).
+                        wheel load (1e-6: 0.07 N of a 73.6 kN wheel load).
     max_iterations : int  contact iterations allowed per step (200).
     passes : int        railcars: solves of each step, 1 = the longitudinal forces and s'' lagged one step in
                         the vertical and track equations, 2 = the step repeated with the values just found.
@@ -165,7 +165,7 @@ class SolverSpec:
     beta: float = 0.25
     gamma: float = 0.5
     fem_pad: float = 0.0
-    contact_tolerance: float = 1.0e-8
+    contact_tolerance: float = 1.0e-6
     max_iterations: int = 200
     passes: int = 1
     refresh: int = 20
