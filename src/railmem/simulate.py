@@ -222,6 +222,12 @@ def modes(scenario: Scenario, max_frequency_hz: float = 100.0) -> list[dict]:
 
 # ------------------------------------------------------------------------------------------ railcars
 
+#: passenger comfort limit on the spikes of a car's longitudinal acceleration under emergency braking [m/s^2]
+#: (thesis section 6.6.4 after Iwnicki 2006, Powell and Palacin 2015): a car jolted forward by coupler
+#: compression beyond +3 m/s^2; the braking deceleration itself (about 3 m/s^2 with the irregularity's
+#: fluctuation) is reported as max_deceleration_m_s2
+COMFORT_LIMIT = 3.0
+
 #: Table 6.1 (Chou et al. 2007): stiffness [N/m], damping [N s/m], gap [m]; locomotive - first car, then others
 COUPLER_TABLE_6_1 = ((0.605e8, 0.605e6, 0.04), (0.245e8, 0.245e6, 0.04))
 
@@ -357,6 +363,18 @@ def _railcar_summary(h: History, whole, s: Scenario) -> dict:
                  "max_compression_N": float(max(0.0, -P[c].min())) if P.shape[1] else 0.0}
                 for c in range(P.shape[0])]
     halted = h.status.value == "halted"
+    after = t >= 0.0
+    cars = []
+    for c in range(h.speed.shape[0]):
+        a = h.acceleration[c, after] if t.size else np.zeros(0)
+        pitch = h.extra["train_dofs"][10 * c + 4 : 10 * c + 6, after] if t.size else np.zeros((2, 0))
+        cars.append({
+            "car": c,
+            "max_deceleration_m_s2": float(max(0.0, -a.min())) if a.size else None,
+            "max_acceleration_m_s2": float(max(0.0, a.max())) if a.size else None,
+            "comfort_limit_exceeded": bool(a.max() > COMFORT_LIMIT) if a.size else None,
+            "max_bogie_pitch_rad": float(np.max(np.abs(pitch))) if pitch.size else None,
+        })
     out = {
         "status": h.status.value, "method": h.method,
         "braking_time_s": h.extra["halt_time_s"] if halted else None,
@@ -364,7 +382,7 @@ def _railcar_summary(h: History, whole, s: Scenario) -> dict:
         "max_deceleration_m_s2": max_deceleration(h.acceleration[:, t >= 0] if t.size else h.acceleration),
         "daf_max": max(dafs) if dafs and dafs[0] is not None else None,
         "contact_lost": lost_any if dafs and dafs[0] is not None else None,
-        "wheels": wheels, "couplers": couplers,
+        "wheels": wheels, "couplers": couplers, "cars": cars,
         "final_time_s": float(t[-1]) if t.size else 0.0,
         "final_speed_m_s": float(h.speed[0, -1]) if t.size else None,
         "travel_m": float(h.travel[0, -1]) if t.size else None,

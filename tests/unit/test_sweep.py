@@ -170,7 +170,8 @@ def test_sweep_killed_by_sigkill_resumes_and_loses_nothing(tmp_path, scheduler):
             os.killpg(p.pid, signal.SIGKILL)
     finished = {f.name: _stamp(f) for f in _folders(out) if (f / "summary.json").exists()}
     assert 1 <= len(finished) < 8, "the sweep was not killed part-way"
-    for name in finished:
+    for name in finished:  # complete cases are complete even now: no temporary file, result.nc readable
+        assert not list((out / name).glob(".*.tmp"))
         with xr.open_dataset(out / name / "result.nc") as ds:
             assert ds.sizes["time"] > 0
 
