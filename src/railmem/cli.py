@@ -46,7 +46,55 @@ def parser() -> argparse.ArgumentParser:
                    help="a local cluster of N worker processes (default: one per core) or a Dask scheduler")
     w.add_argument("--set", dest="sets", action="append", default=[], metavar="KEY=VALUE",
                    help="override a field of the base scenario by dotted path")
+    e = sub.add_parser("reproduce", help="the thesis's tables and figures, chapters 3 to 6, as an HTML report")
+    e.add_argument("chapters", nargs="*", metavar="CHAPTER", help="chapters to reproduce: 3 4 5 6 (default: all "
+                   "available)")
+    e.add_argument("--quick", action="store_true", help="coarser grids of cases, same figures")
+    e.add_argument("--workers", type=int, default=None, help="parallel runs (default: every core)")
+    e.add_argument("--out", required=True, help="folder for index.html and the figures' PNG files")
     return p
+
+
+def _cmd_reproduce(args: argparse.Namespace) -> int:
+    try:
+        from . import report
+    except ImportError as err:  # matplotlib is the optional extra "plot"
+        raise ScenarioError(f"reproduce needs matplotlib (pip install 'railmem[plot]'): {err}") from None
+    if args.workers is not None and args.workers < 1:
+        raise ScenarioError(f"--workers = {args.workers}: must be >= 1")
+    if args.chapters:
+        chapters = []
+        for text in args.chapters:
+            try:
+                n = int(text)
+            except ValueError:
+                n = None
+            why = report.chapter_status(n) if n is not None else f"chapter {text!r} is not a chapter number"
+            if why is not None:
+                ok = ", ".join(map(str, report.available_chapters())) or "none"
+                raise ScenarioError(f"unknown chapter {text!r}: {why}; available: {ok}")
+            if n not in chapters:
+                chapters.append(n)
+    else:
+        chapters = report.available_chapters()
+        for n in report.CHAPTERS:
+            if n not in chapters:
+                print(f"railmem: skipping chapter {n}: {report.chapter_status(n)}", file=sys.stderr)
+        if not chapters:
+            raise ScenarioError("no chapter can be reproduced (no study with a report module)")
+    outcome = report.reproduce(chapters, args.out, quick=args.quick, workers=args.workers,
+                               progress=lambda msg: print(f"  {msg}", file=sys.stderr, flush=True))
+    for ch in outcome.chapters:
+        checks = ch.passed + ch.failed
+        print(f"  chapter {ch.chapter}  {ch.wall_time_s:7.1f} s  figures {sum(f.error is None for f in ch.figures)}"
+              f"/{len(ch.figures)}  table cells {ch.passed}/{checks} pass"
+              + (f"  {ch.problems} problem(s)" if ch.problems else ""))
+    print(f"  written to {outcome.index}")
+    if outcome.problems:
+        print(f"railmem: {outcome.problems} study, figure or table could not be made; see {outcome.index}",
+              file=sys.stderr)
+        return 1
+    return 0
 
 
 def _cmd_sweep(args: argparse.Namespace) -> int:
@@ -191,7 +239,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         return {"run": _cmd_run, "modes": _cmd_modes, "torques": _cmd_torques,
-                "sweep": _cmd_sweep}[args.command](args)
+                "sweep": _cmd_sweep, "reproduce": _cmd_reproduce}[args.command](args)
     except ScenarioError as err:
         print("railmem: " + " ".join(str(err).split()), file=sys.stderr)  # always one line
         return 2

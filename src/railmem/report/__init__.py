@@ -154,9 +154,9 @@ def _chapter_out(chapter: int, results: Mapping[str, Any] | None, out_dir: Path,
 
 
 def _meta(quick: bool, workers: int | None, wall_times: Mapping[int, float]) -> dict[str, Any]:
-    from .. import __version__
-
     import numpy as np
+
+    from .. import __version__
 
     return {
         "railmem": __version__,
