@@ -165,13 +165,23 @@ def _cmd_modes(args: argparse.Namespace) -> int:
 
     if not args.max_frequency > 0:
         raise ScenarioError(f"--max-frequency = {args.max_frequency:g} Hz: must be > 0")
-    result = {"modes": modes(load_scenario(args.scenario, args.sets), args.max_frequency)}
+    scenario = load_scenario(args.scenario, args.sets)
+    result = {"modes": modes(scenario, args.max_frequency)}
+    irr = scenario.irregularity
+    if irr.active:  # Eqs. 4.6 and 4.9: the excitation at the initial speed and each mode's resonant speed
+        result["exciting_frequency_hz"] = scenario.motion.initial_speed / irr.wavelength
+        for mo in result["modes"]:
+            mo["resonant_speed_m_s"] = irr.wavelength * mo["frequency_hz"]
     if args.json:
         print(json.dumps(result, indent=2))
     else:
-        print(f"  {'f [Hz]':>10}  {'damping':>8}  dominant")
+        print(f"  {'f [Hz]':>10}  {'damping':>8}  {'v_res [m/s]':>11}  dominant")
         for mo in result["modes"]:
-            print(f"  {mo['frequency_hz']:10.3f}  {mo['damping_ratio']:8.4f}  {mo['dominant_dof']}")
+            vr = mo.get("resonant_speed_m_s")
+            vtxt = "-" if vr is None else f"{vr:.2f}"
+            print(f"  {mo['frequency_hz']:10.3f}  {mo['damping_ratio']:8.4f}  {vtxt:>11}  {mo['dominant_dof']}")
+        if "exciting_frequency_hz" in result:
+            print(f"  exciting frequency at the initial speed: {result['exciting_frequency_hz']:.2f} Hz")
     return 0
 
 

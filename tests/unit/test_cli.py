@@ -43,3 +43,14 @@ def test_bad_input_exit_code_2_one_line_no_traceback(tmp_path):
         assert p.returncode == 2, (argv, p.stderr)
         assert "Traceback" not in p.stderr and len(p.stderr.strip().splitlines()) == 1, p.stderr
         assert p.stderr.startswith("railmem: ")
+
+
+def test_modes_json_lists_the_wheelset_with_its_resonant_speed(capsys):
+    rc = main(["modes", str(ROOT / "scenarios" / "ch4_fig4_5.toml"), "--json", "--max-frequency", "30",
+               "--set", "irregularity.wavelength=2.5"])
+    assert rc == 0
+    out = json.loads(capsys.readouterr().out)
+    ws = [m for m in out["modes"] if m["dominant_dof"] == "wheelset"]
+    assert len(ws) == 1 and abs(ws[0]["frequency_hz"] - 27.61) < 0.015 * 27.61
+    assert ws[0]["resonant_speed_m_s"] == 2.5 * ws[0]["frequency_hz"]  # Eq. 4.9
+    assert out["exciting_frequency_hz"] == 70.0 / 2.5  # Eq. 4.6

@@ -1,4 +1,5 @@
-"""The reproduction report: figures (matplotlib's Agg canvas, no pyplot) and tables of railmem's values beside the thesis's.
+"""The reproduction report: figures (matplotlib's Agg canvas, no pyplot) and tables of railmem's values beside
+the thesis's printed ones.
 
 This package is the only importer of matplotlib (STYLE.md). It turns the plain data returned by
 ``railmem.studies.chN.reproduce(quick, workers)`` into ``out_dir/index.html`` and one PNG per figure.
@@ -50,6 +51,8 @@ __all__ = ["CHAPTERS", "write_report", "reproduce", "chapter_status", "available
 #: the thesis's chapters with tables and figures
 CHAPTERS = (3, 4, 5, 6)
 DPI = 110
+_UMASK = os.umask(0)
+os.umask(_UMASK)
 
 
 # ------------------------------------------------------------------------------------------- discovery
@@ -102,6 +105,7 @@ def _atomic_write(path: Path, write: Callable[[Path], None]) -> None:
     os.close(fd)
     try:
         write(Path(tmp))
+        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes the file private; give it the usual permissions
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
