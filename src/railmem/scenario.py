@@ -554,8 +554,17 @@ def scenario_to_toml(s: Scenario) -> str:
 
 
 def replace_path(s: Scenario, path: str, value: Any) -> Scenario:
-    """A copy of ``s`` with the field at dotted ``path`` set to ``value`` (validated again)."""
-    return scenario_from_dict(_set_in(scenario_to_dict(s), path.split("."), value))
+    """A copy of ``s`` with the field at dotted ``path`` set to ``value`` (validated again).
+
+    ``train.cars.N.preset`` replaces car N by the preset (its other fields back to the preset's values).
+    """
+    keys = path.split(".")
+    d = scenario_to_dict(s)
+    if len(keys) == 4 and keys[:2] == ["train", "cars"] and keys[3] == "preset":
+        car = d["train"]["cars"][int(keys[2])]
+        d["train"]["cars"][int(keys[2])] = {"model": car.get("model", "railcar"), "preset": value}
+        return scenario_from_dict(d)
+    return scenario_from_dict(_set_in(d, keys, value))
 
 
 def _set_in(d: Any, keys: list[str], value: Any) -> Any:

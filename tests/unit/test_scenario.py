@@ -101,3 +101,8 @@ def test_scenario_reference_is_up_to_date():
     from railmem.scenario import scenario_reference
 
     assert (ROOT / "docs" / "scenario-reference.md").read_text() == scenario_reference()
+
+
+def test_replace_path_with_a_preset_takes_the_preset():
+    s = replace_path(load_scenario(), "train.cars.0.preset", "passenger")
+    assert s.train.cars[0].car_body_mass == 20875.0

@@ -223,3 +223,7 @@ def test_vary_values_are_parsed_like_set_values():
     assert [c.scenario.output.snapshot_times for c in cases] == [(0.01, 0.02)] * 2 + [(0.03,)] * 2
     assert [c.scenario.title for c in cases] == ["a, b", "c"] * 2
     assert len({c.id for c in cases}) == 4
+    # a preset is applied before the fields, as by `railmem run --set` (replace_path would keep the old fields)
+    masses = [c.scenario.train.cars[0].car_body_mass
+              for c in build_cases(None, parse_vary(["train.cars.0.preset=locomotive,passenger"]))]
+    assert masses == [23.4e3, 20875.0]  # Table 5.1

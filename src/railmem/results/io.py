@@ -13,6 +13,27 @@ from .result import Result
 __all__ = ["write_result", "atomic_write_text", "atomic_write_dataset"]
 
 
+def _publish(tmp: str, path: Path) -> None:
+    """Give the temporary file the usual permissions, flush it, rename it over ``path``, flush the folder."""
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o666 & ~umask)
+    fd = os.open(tmp, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+    os.replace(tmp, path)
+    try:
+        dfd = os.open(path.parent, os.O_RDONLY)
+    except OSError:  # pragma: no cover - platforms without directory descriptors
+        return
+    try:
+        os.fsync(dfd)
+    finally:
+        os.close(dfd)
+
+
 def atomic_write_text(path: Path, text: str) -> None:
     """Write ``text`` to ``path`` through a temporary file in the same folder and an atomic rename."""
     path = Path(path)
@@ -21,16 +42,14 @@ def atomic_write_text(path: Path, text: str) -> None:
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
+        _publish(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
 
 
 def atomic_write_dataset(path: Path, ds: Any) -> None:
-    """Write an xarray Dataset as compressed NetCDF-4 (netCDF4), atomically."""
+    """Write an xarray Dataset as compressed NetCDF-4, atomically (flushed to disk before the rename)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
@@ -38,7 +57,7 @@ def atomic_write_dataset(path: Path, ds: Any) -> None:
     try:
         enc = {v: {"zlib": True, "complevel": 4} for v in ds.data_vars if ds[v].size > 0}
         ds.to_netcdf(tmp, engine="netcdf4", encoding=enc)
-        os.replace(tmp, path)
+        _publish(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
