@@ -96,3 +96,20 @@ def test_halt_does_not_depend_on_the_stop_speed():
     b = run(scenario(motion={"braking_torque": 11e3}, solver={"stop_speed": 0.05}, output={"every": 100}))
     assert abs(a.summary["braking_time_s"] - b.summary["braking_time_s"]) < 0.05
     assert abs(a.summary["braking_distance_m"] - b.summary["braking_distance_m"]) < 0.01
+
+
+def test_lagging_the_longitudinal_terms_one_step_is_harmless():
+    """s'' and the adhesion forces enter the track and pitch equations from the previous step (passes = 1);
+    repeating each step with the values just found (passes = 2) changes little, at 13.5 kN m (all wheels
+    lock). Measured: speeds 5.9e-5 m/s, contact forces 1.2e-3 of the static load, lock instants by at most
+    one step (wheels 4, 2, 3, 1 at 2.104, 2.159, 2.769, 2.999 s; thesis Table 5.3: 2.14, 2.20, 2.88, 3.29)."""
+    sec = {"motion": {"braking_torque": 13.5e3}, "solver": {"end": 5.0}, "output": {"every": 1}}
+    a = run(scenario(**sec))
+    b = run(scenario(**{**sec, "solver": {**sec["solver"], "passes": 2}}))
+    assert np.max(np.abs(a.dataset.speed.values - b.dataset.speed.values)) < 1e-4
+    assert np.max(np.abs(a.dataset.contact_force.values - b.dataset.contact_force.values)) < 5e-3 * 73575.0
+    ta, tb = a.dataset.time.values, b.dataset.time.values
+    for j in range(4):
+        la = ta[np.argmax(a.dataset.wheel_angular_speed.values[j] <= 0)]
+        lb = tb[np.argmax(b.dataset.wheel_angular_speed.values[j] <= 0)]
+        assert abs(la - lb) <= 2e-4 + 1e-9

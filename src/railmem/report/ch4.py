@@ -233,9 +233,9 @@ def _constant_speed_jumping(name: str, results: dict[str, Any], column: str, key
         rows.append(yes_no_row(f"{float(row['speed_m_s']):g} m/s, {float(row[column]):g} {unit}, "
                                f"{float(row['wheel_load_kN']):g} kN", bool(d["jumping"][idx]), row["jumping"],
                                _jumping_note(d, idx)))
-    title = {"table4_4": f"Table 4.4: jumping wheel, wavelength {d.get('wavelength_m', 0.5):g} m",
-             "table4_5": f"Table 4.5: jumping wheel, amplitude {d.get('amplitude_m', 2e-3) * MM:g} mm"}[name]
-    return Comparison(title=title, tolerance="Y/N agree per cell (Y: contact lost after the settling time)",
+    fixed = (f"wavelength {float(d['wavelength_m']):g} m" if key == "amplitude_m"
+             else f"amplitude {float(d['amplitude_m']) * MM:g} mm")
+    return Comparison(title=f"Table {name[5]}.{name[7:]}: jumping wheel at constant speed, {fixed}", tolerance="Y/N agree per cell (Y: contact lost after the settling time)",
                       source=printed.source, rows=tuple(rows), verdicts=("agree", "disagree"))
 
 
