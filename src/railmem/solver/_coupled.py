@@ -25,7 +25,7 @@ from ..longitudinal.profiles import motion_at
 from ..wheelrail._laws import contact_force, contact_stiffness, irregularity_height
 from ..wheelrail._laws import ramp as _ramp
 from ._kernels import hermite_n
-from ._track import N_FAC, _back, factor_forward, factor_only, history_rhs, resolve
+from ._track import N_FAC, _back, factor_forward, factor_only, history_rhs, newmark_constants, newmark_update, resolve
 
 __all__ = ["coupled_vertical", "contact_stats", "STATUS_NOT_CONVERGED"]
 
@@ -109,12 +109,7 @@ def coupled_vertical(
     ndof = 2 * n
     nt = Mt.size
     nw = wheel_r.size
-    a0 = 1.0 / (beta * dt * dt)
-    a1 = gamma / (beta * dt)
-    a2 = 1.0 / (beta * dt)
-    a3 = 1.0 / (2.0 * beta) - 1.0
-    a4 = gamma / beta - 1.0
-    a5 = dt * (gamma / (2.0 * beta) - 1.0)
+    a0, a1, a2, a3, a4, a5 = newmark_constants(beta, gamma, dt)
     fac = np.zeros((n, N_FAC))
     h = np.zeros(ndof)
     p = np.zeros(ndof)
@@ -312,13 +307,8 @@ def coupled_vertical(
             u[i] = unew[i]
             if not (abs(u[i]) < 10.0):
                 bad = True
-        for i in range(ndof):
-            acc = a0 * (x[i] - z[i]) - a2 * zd[i] - a3 * zdd[i]
-            zd[i] += dt * ((1.0 - gamma) * zdd[i] + gamma * acc)
-            zdd[i] = acc
-            z[i] = x[i]
-            if not (abs(x[i]) < 1.0):
-                bad = True
+        if newmark_update(z, zd, zdd, x, dt, gamma, a0, a2, a3, 1.0):
+            bad = True
         if bad:
             status = 2
         if step >= rec_start:

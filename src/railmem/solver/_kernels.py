@@ -14,7 +14,7 @@ import numpy as np
 from numba import njit
 
 from ..longitudinal.profiles import motion_at
-from ._track import N_FAC, factor_only, factor_solve_step, history_rhs, resolve
+from ._track import N_FAC, factor_only, factor_solve_step, history_rhs, newmark_constants, newmark_update, resolve
 
 __all__ = ["mem_moving_loads", "fem_moving_loads", "hermite_n", "STATUS_END", "STATUS_HALTED", "STATUS_DIVERGED"]
 
@@ -37,27 +37,6 @@ def hermite_n(xi, L, out):  # pragma: no cover - compiled
 
 
 @njit(**_OPTS)
-def _newmark_vectors(z, zd, zdd, a0, a1, a2, a3, a4, a5, u, w):  # pragma: no cover - compiled
-    for i in range(z.size):
-        u[i] = a0 * z[i] + a2 * zd[i] + a3 * zdd[i]
-        w[i] = a1 * z[i] + a4 * zd[i] + a5 * zdd[i]
-
-
-@njit(**_OPTS)
-def _newmark_update(z, zd, zdd, znew, dt, gamma, a0, a2, a3):  # pragma: no cover - compiled
-    """Eqs. 3.14-3.15: new acceleration and velocity from the new displacement; state updated in place."""
-    bad = False
-    for i in range(z.size):
-        acc = a0 * (znew[i] - z[i]) - a2 * zd[i] - a3 * zdd[i]
-        zd[i] = zd[i] + dt * ((1.0 - gamma) * zdd[i] + gamma * acc)
-        zdd[i] = acc
-        z[i] = znew[i]
-        if not (abs(znew[i]) < RUNAWAY_DEFLECTION):
-            bad = True
-    return bad
-
-
-@njit(**_OPTS)
 def mem_moving_loads(
     pk, beta, gamma, dt, load_dof, load_n, load_f, table, t0, n_steps, rec_start, every, snap_steps,
     z, zd, zdd, out_t, out_s, out_v, out_a, out_y, snaps,
@@ -72,12 +51,7 @@ def mem_moving_loads(
     """
     n = pk.shape[0]
     ndof = 2 * n
-    a0 = 1.0 / (beta * dt * dt)
-    a1 = gamma / (beta * dt)
-    a2 = 1.0 / (beta * dt)
-    a3 = 1.0 / (2.0 * beta) - 1.0
-    a4 = gamma / beta - 1.0
-    a5 = dt * (gamma / (2.0 * beta) - 1.0)
+    a0, a1, a2, a3, a4, a5 = newmark_constants(beta, gamma, dt)
     fac = np.zeros((n, N_FAC))
     h = np.zeros(ndof)
     p = np.zeros(ndof)
@@ -111,7 +85,7 @@ def mem_moving_loads(
         step += 1
         s, v, a = motion_at(table, t0 + step * dt)
         ok = factor_solve_step(pk, v, a, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, znew)
-        if not ok or _newmark_update(z, zd, zdd, znew, dt, gamma, a0, a2, a3):
+        if not ok or newmark_update(z, zd, zdd, znew, dt, gamma, a0, a2, a3, RUNAWAY_DEFLECTION):
             status = STATUS_DIVERGED
     return n_rec, step, status
 
@@ -128,12 +102,7 @@ def fem_moving_loads(
     """
     n = pk.shape[0]
     ndof = 2 * n
-    a0 = 1.0 / (beta * dt * dt)
-    a1 = gamma / (beta * dt)
-    a2 = 1.0 / (beta * dt)
-    a3 = 1.0 / (2.0 * beta) - 1.0
-    a4 = gamma / beta - 1.0
-    a5 = dt * (gamma / (2.0 * beta) - 1.0)
+    a0, a1, a2, a3, a4, a5 = newmark_constants(beta, gamma, dt)
     fac = np.zeros((n, N_FAC))
     status = STATUS_END
     if not factor_only(pk, 0.0, 0.0, fac):
@@ -180,6 +149,6 @@ def fem_moving_loads(
             for q in range(4):
                 rhs[2 * e + q] -= load_f[j] * nv[q]
         resolve(fac, rhs, znew)
-        if _newmark_update(z, zd, zdd, znew, dt, gamma, a0, a2, a3):
+        if newmark_update(z, zd, zdd, znew, dt, gamma, a0, a2, a3, RUNAWAY_DEFLECTION):
             status = STATUS_DIVERGED
     return n_rec, step, status

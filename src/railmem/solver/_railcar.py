@@ -30,7 +30,7 @@ from ..wheelrail._laws import (
 from ..wheelrail._laws import ramp as _ramp
 from ._coupled import _locate, _solve_small, contact_stats
 from ._kernels import hermite_n
-from ._track import N_FAC, _back, factor_forward, factor_only, history_rhs, resolve
+from ._track import N_FAC, _back, factor_forward, factor_only, history_rhs, newmark_constants, newmark_update, resolve
 
 __all__ = ["railcar_train", "coupler_force"]
 
@@ -106,12 +106,7 @@ def railcar_train(
     nc = mass.size
     nw = wheel_r0.size
     ncp = nc - 1
-    a0 = 1.0 / (beta * dt * dt)
-    a1 = gamma / (beta * dt)
-    a2 = 1.0 / (beta * dt)
-    a3 = 1.0 / (2.0 * beta) - 1.0
-    a4 = gamma / beta - 1.0
-    a5 = dt * (gamma / (2.0 * beta) - 1.0)
+    a0, a1, a2, a3, a4, a5 = newmark_constants(beta, gamma, dt)
     kA, kS, mu0, A, B = adh[0], adh[1], adh[2], adh[3], adh[4]
     fac = np.zeros((n, N_FAC))
     h = np.zeros(ndof)
@@ -370,13 +365,8 @@ def railcar_train(
                 u[c, i] = unew[c, i]
                 if not (abs(u[c, i]) < 10.0):
                     bad = True
-        for i in range(ndof):
-            acc_i = a0 * (x[i] - z[i]) - a2 * zd[i] - a3 * zdd[i]
-            zd[i] += dt * ((1.0 - gamma) * zdd[i] + gamma * acc_i)
-            zdd[i] = acc_i
-            z[i] = x[i]
-            if not (abs(x[i]) < 1.0):
-                bad = True
+        if newmark_update(z, zd, zdd, x, dt, gamma, a0, a2, a3, 1.0):
+            bad = True
         halted = not settle
         for c in range(nc):
             s[c] += 0.5 * dt * (V[c] + Vn[c])

@@ -15,7 +15,7 @@ import numpy as np
 from numba import njit
 
 __all__ = ["pack_parts", "new_workspace", "factor_solve_step", "factor_forward", "factor_only", "history_rhs",
-           "resolve", "N_PACK", "N_FAC"]
+           "newmark_constants", "newmark_update", "resolve", "N_PACK", "N_FAC"]
 
 # offsets in a packed row: 12 = blocks k = 0, 1, 2 (sub, diag, super) x 4 entries; KV has 16 (with U2)
 _KB, _KV, _KV2, _KA, _M, _C0, _C1 = 0, 12, 28, 40, 52, 64, 76
@@ -24,6 +24,28 @@ N_PACK = 88
 N_FAC = 16
 
 _OPTS = dict(cache=True, fastmath={"contract", "arcp", "reassoc", "nsz"}, nogil=True)
+
+
+@njit(**_OPTS)
+def newmark_constants(beta, gamma, dt):  # pragma: no cover - compiled
+    """(a0, a1, a2, a3, a4, a5) of Eqs. 3.14-3.20 for the step dt [s] (as ``Newmark.constants``)."""
+    return (1.0 / (beta * dt * dt), gamma / (beta * dt), 1.0 / (beta * dt), 1.0 / (2.0 * beta) - 1.0,
+            gamma / beta - 1.0, dt * (gamma / (2.0 * beta) - 1.0))
+
+
+@njit(**_OPTS)
+def newmark_update(z, zd, zdd, znew, dt, gamma, a0, a2, a3, limit):  # pragma: no cover - compiled
+    """Eqs. 3.14-3.15: new acceleration and velocity from the new displacement; state updated in place.
+    Returns True if the new displacement is not finite or exceeds ``limit`` (a blow-up)."""
+    bad = False
+    for i in range(z.size):
+        acc = a0 * (znew[i] - z[i]) - a2 * zd[i] - a3 * zdd[i]
+        zd[i] = zd[i] + dt * ((1.0 - gamma) * zdd[i] + gamma * acc)
+        zdd[i] = acc
+        z[i] = znew[i]
+        if not (abs(znew[i]) < limit):
+            bad = True
+    return bad
 
 
 def pack_parts(stack: np.ndarray, a0: float, a1: float, piecewise: bool = False) -> np.ndarray:
