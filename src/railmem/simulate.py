@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ._validate import ScenarioError
-from .longitudinal.profiles import Phase, halt_time, phase_table
+from .longitudinal.profiles import Phase, halt_time, motion_at, phase_table
 from .results.metrics import (
     exciting_frequency,
     force_factor,
@@ -21,7 +21,7 @@ from .results.result import Result, to_dataset
 from .scenario import Scenario, _train_positions, domain_length, scenario_to_toml
 from .solver.coupled import ContactLaw, run_coupled
 from .solver.fem import fem_mesh, run_fem_moving_loads
-from .solver.history import History
+from .solver.history import History, Status
 from .solver.mem import TimeGrid, run_mem_moving_loads
 from .solver.newmark import Newmark
 from .solver.railcar import TrainArrays, combine_systems, run_railcars
@@ -127,6 +127,9 @@ def run(scenario: Scenario, progress=None) -> Result:
         static = train.static_wheel_load
         wheel_car, wheel_pos = train.wheel_car, train.wheel_position
         is_train = True
+    if s.solver.end == "halt" and h.status is Status.END_TIME:  # the prescribed profile came to rest
+        h.status = Status.HALTED
+        h.extra["halt"] = (duration, float(motion_at(table, duration)[0]))
     toml = scenario_to_toml(s)
     ds = to_dataset(h, wheel_car=wheel_car, wheel_position=wheel_pos, n_cars=1, n_couplers=0, scenario_toml=toml,
                     version=__version__)
@@ -153,6 +156,7 @@ def _wheel_contact(h: History, j: int, static_load: float) -> dict:
 
 def _summary(h: History, static: np.ndarray, s: Scenario, is_train: bool) -> dict:
     """summary.json: fields that do not apply to the model are null."""
+    halted = h.status.value == "halted"
     wheels = []
     lost_any = False
     dafs = []
@@ -171,8 +175,8 @@ def _summary(h: History, static: np.ndarray, s: Scenario, is_train: bool) -> dic
     out = {
         "status": h.status.value,
         "method": h.method,
-        "braking_time_s": None,
-        "braking_distance_m": None,
+        "braking_time_s": h.extra["halt"][0] if halted else None,
+        "braking_distance_m": h.extra["halt"][1] if halted else None,
         "max_deceleration_m_s2": max_deceleration(h.acceleration),
         "daf_max": max(dafs) if dafs and dafs[0] is not None else None,
         "contact_lost": lost_any if dafs and dafs[0] is not None else None,
