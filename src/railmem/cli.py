@@ -65,14 +65,15 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
     if args.chapters:
         chapters = []
         for text in args.chapters:
-            try:
-                n = int(text)
-            except ValueError:
-                n = None
-            why = report.chapter_status(n) if n is not None else f"chapter {text!r} is not a chapter number"
+            n = int(text) if text.strip().isdigit() else None
+            if n is None or n not in report.CHAPTERS:
+                ok = ", ".join(map(str, report.available_chapters())) or "none"
+                raise ScenarioError(f"unknown chapter {text!r}: the thesis's chapters with tables and figures are "
+                                    f"{', '.join(map(str, report.CHAPTERS))}; available now: {ok}")
+            why = report.chapter_status(n)
             if why is not None:
                 ok = ", ".join(map(str, report.available_chapters())) or "none"
-                raise ScenarioError(f"unknown chapter {text!r}: {why}; available: {ok}")
+                raise ScenarioError(f"{why}; available now: {ok}")
             if n not in chapters:
                 chapters.append(n)
     else:

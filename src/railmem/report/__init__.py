@@ -25,10 +25,10 @@ from __future__ import annotations
 
 import importlib
 import importlib.util
+import io
 import json
 import os
 import platform
-import tempfile
 import time
 import traceback
 from collections.abc import Callable, Iterable, Mapping
@@ -42,6 +42,7 @@ import matplotlib
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from ..results.io import atomic_write_bytes, atomic_write_text
 from ._html import ChapterOut, FigureOut, TableOut, render_page
 from .spec import FigureSpec
 
@@ -51,8 +52,6 @@ __all__ = ["CHAPTERS", "write_report", "reproduce", "chapter_status", "available
 #: the thesis's chapters with tables and figures
 CHAPTERS = (3, 4, 5, 6)
 DPI = 110
-_UMASK = os.umask(0)
-os.umask(_UMASK)
 
 
 # ------------------------------------------------------------------------------------------- discovery
@@ -99,19 +98,6 @@ def available_chapters() -> list[int]:
 
 
 # ------------------------------------------------------------------------------------------- writing
-def _atomic_write(path: Path, write: Callable[[Path], None]) -> None:
-    """``write(tmp)`` then rename over ``path`` (never a half-written file under the final name)."""
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    try:
-        write(Path(tmp))
-        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes the file private; give it the usual permissions
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def _short_error(err: BaseException) -> str:
     tb = traceback.extract_tb(err.__traceback__)
     where = f" (at {Path(tb[-1].filename).name}:{tb[-1].lineno})" if tb else ""
@@ -128,7 +114,9 @@ def _render_figure(spec: FigureSpec, results: Mapping[str, Any], out_dir: Path) 
         fig = Figure(figsize=spec.size, dpi=DPI)
         FigureCanvasAgg(fig)
         spec.plot(data, fig)
-        _atomic_write(out_dir / f"{spec.id}.png", lambda p: fig.savefig(p, format="png", dpi=DPI))
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png", dpi=DPI)
+        atomic_write_bytes(out_dir / f"{spec.id}.png", buf.getvalue())
         out.file = f"{spec.id}.png"
         if spec.caption is not None:
             out.caption = spec.caption(data)
@@ -197,7 +185,7 @@ def _write(results_by_chapter: Mapping[int | str, Mapping[str, Any] | None], out
         chapters.append(_chapter_out(n, results.get(n), out, wall_times.get(n), errors.get(n)))
     page = render_page(chapters, _meta(quick, workers, wall_times), skipped)
     index = out / "index.html"
-    _atomic_write(index, lambda p: p.write_text(page, encoding="utf-8"))
+    atomic_write_text(index, page)
     summary = {
         "quick": quick,
         "chapters": {str(ch.chapter): {
@@ -209,7 +197,7 @@ def _write(results_by_chapter: Mapping[int | str, Mapping[str, Any] | None], out
         } for ch in chapters},
         "skipped": {str(k): v for k, v in skipped.items()},
     }
-    _atomic_write(out / "report.json", lambda p: p.write_text(json.dumps(summary, indent=1), encoding="utf-8"))
+    atomic_write_text(out / "report.json", json.dumps(summary, indent=1) + "\n")
     return index, chapters
 
 

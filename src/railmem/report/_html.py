@@ -11,6 +11,9 @@ from .spec import Comparison, FigureSpec, TableSpec
 
 __all__ = ["FigureOut", "TableOut", "ChapterOut", "render_page"]
 
+#: figures wider than this [in] take the page's whole width, the others half of it
+WIDE_INCHES = 9.0
+
 CSS = """
 body { font-family: -apple-system, "Segoe UI", Helvetica, Arial, sans-serif; margin: 1.5em auto; max-width: 1300px;
        padding: 0 1em; color: #222; line-height: 1.35; }
@@ -28,8 +31,11 @@ td.info { background: #f1f1f1; color: #555; }
 .crit { font-size: 0.85em; color: #444; margin: 0.1em 0; }
 .error { background: #fbd5d5; border: 1px solid #d33; padding: 0.5em; white-space: pre-wrap; font-family: monospace;
          font-size: 0.85em; }
-figure { margin: 1em 0 1.6em; }
-figure img { max-width: 100%; border: 1px solid #ddd; }
+.figures, .tables { display: flex; flex-wrap: wrap; gap: 0.6em 2%; align-items: flex-start; }
+.tables > div { flex: 1 1 560px; max-width: 100%; overflow-x: auto; }
+figure { margin: 0.6em 0 1.2em; flex: 0 0 49%; }
+figure.wide { flex-basis: 100%; }
+figure img { width: 100%; border: 1px solid #ddd; }
 figcaption { font-size: 0.88em; color: #333; margin-top: 0.3em; }
 figcaption b { color: #123; }
 details > summary { cursor: pointer; font-weight: 600; }
@@ -123,29 +129,54 @@ def _comparison(c: Comparison, anchor: str) -> str:
             + f"<table><thead><tr>{head}</tr></thead><tbody>{''.join(body)}</tbody></table>")
 
 
+def _table_summary(ch: ChapterOut) -> str:
+    """One line per table: its title and its count of passing cells, coloured, linking to the table."""
+    items = []
+    for t in ch.tables:
+        anchor = f"ch{ch.chapter}-{t.spec.id}"
+        c = t.comparison
+        if t.error or c is None:
+            cls, text = "fail", "could not be built"
+        elif not c.checked:
+            cls, text = "info", "information"
+        else:
+            cls, text = ("pass" if not c.failed else "fail"), f"{c.passed}/{c.checked} {c.verdicts[0]}"
+        title = c.title if c is not None else t.spec.title
+        items.append(f'<tr><td><a href="#{anchor}">{_e(title)}</a></td><td class="{cls}">{_e(text)}</td></tr>')
+    return f"<table><thead><tr><th>table</th><th>cells</th></tr></thead><tbody>{''.join(items)}</tbody></table>"
+
+
+def _figure(f: FigureOut) -> str:
+    wide = ' class="wide"' if f.spec.size[0] > WIDE_INCHES else ""
+    if f.error:
+        return (f'<figure id="{_e(f.spec.id)}"{wide}><figcaption><b>{_e(f.spec.title)}</b></figcaption>'
+                f'<div class="error">{_e(f.error)}</div></figure>')
+    cap = f" {_e(f.caption)}" if f.caption else ""
+    return (f'<figure id="{_e(f.spec.id)}"{wide}><img src="{_e(f.file)}" alt="{_e(f.spec.title)}">'
+            f"<figcaption><b>{_e(f.spec.title)}.</b>{cap}</figcaption></figure>")
+
+
 def _chapter(ch: ChapterOut) -> str:
     out = [f'<h2 id="ch{ch.chapter}">Chapter {ch.chapter}: {_e(ch.title)}</h2>',
-           f'<p class="meta">Wall time of the study: {_duration(ch.wall_time_s)}. Tables: {ch.passed} cells pass, '
+           f'<p class="meta">Wall time of the study: {_duration(ch.wall_time_s)}. Table cells: {ch.passed} pass, '
            f"{ch.failed} fail.</p>"]
     if ch.error:
         out.append(f'<div class="error">The study failed:\n{_e(ch.error)}</div>')
         return "\n".join(out)
     if ch.tables:
-        out.append("<h3>Tables</h3>")
-    for t in ch.tables:
-        anchor = f"ch{ch.chapter}-{t.spec.id}"
-        if t.error:
-            out.append(f'<h3 id="{anchor}">{_e(t.spec.title)}</h3><div class="error">{_e(t.error)}</div>')
-        elif t.comparison is not None:
-            out.append(_comparison(t.comparison, anchor))
-    for f in ch.figures:
-        if f.error:
-            out.append(f'<figure id="{_e(f.spec.id)}"><figcaption><b>{_e(f.spec.title)}</b></figcaption>'
-                       f'<div class="error">{_e(f.error)}</div></figure>')
-        else:
-            cap = f" {_e(f.caption)}" if f.caption else ""
-            out.append(f'<figure id="{_e(f.spec.id)}"><img src="{_e(f.file)}" alt="{_e(f.spec.title)}">'
-                       f"<figcaption><b>{_e(f.spec.title)}.</b>{cap}</figcaption></figure>")
+        out.append(_table_summary(ch))
+    if ch.figures:
+        out.append('<div class="figures">' + "".join(_figure(f) for f in ch.figures) + "</div>")
+    if ch.tables:
+        blocks = []
+        for t in ch.tables:
+            anchor = f"ch{ch.chapter}-{t.spec.id}"
+            if t.error or t.comparison is None:
+                blocks.append(f'<div><h3 id="{anchor}">{_e(t.spec.title)}</h3>'
+                              f'<div class="error">{_e(t.error)}</div></div>')
+            else:
+                blocks.append(f"<div>{_comparison(t.comparison, anchor)}</div>")
+        out.append('<div class="tables">' + "".join(blocks) + "</div>")
     return "\n".join(out)
 
 
@@ -163,7 +194,7 @@ def render_page(chapters: list[ChapterOut], meta: dict[str, Any], skipped: dict[
     for n, why in sorted(skipped.items()):
         rows.append(f'<tr><td>Chapter {n}</td><td colspan="4">{_e(why)}</td><td class="info">not reported</td></tr>')
     summary = ("<table><thead><tr><th>chapter</th><th>subject</th><th>wall time</th><th>figures</th>"
-               "<th>table cells passing</th><th>status</th></tr></thead><tbody>" + "".join(rows) + "</tbody></table>")
+               "<th>table cells passing</th><th>run</th></tr></thead><tbody>" + "".join(rows) + "</tbody></table>")
     info = " · ".join(f"{_e(k)}: <b>{_e(v)}</b>" for k, v in meta.items())
     body = "\n".join(_chapter(ch) for ch in chapters)
     return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"

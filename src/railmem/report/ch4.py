@@ -40,16 +40,21 @@ MM = 1.0e3
 
 # ------------------------------------------------------------------------------------------- figures
 def plot_fig4_5(d: dict[str, Any], fig) -> None:
-    (ax,) = axes_row(fig, 1)
-    for name, style, c in (("explicit", "-", "tab:orange"), ("implicit", "--", "tab:blue")):
-        r = d[name]
-        ax.plot(r["time"], np.asarray(r["contact_force"]) / 1e3, style, color=c, lw=0.9,
-                label=f"{name}, dt = {r['time_step_s']:g} s (DAF {r['daf']:.3f})")
-    ax.set_xlabel("time [s]")
-    ax.set_ylabel("contact force [kN]")
-    ax.set_title(f"{d['speed_m_s']:g} m/s, irregularity {d['amplitude_m'] * MM:g} mm / {d['wavelength_m']:g} m",
-                 fontsize=10)
-    finish(fig)
+    """(a) the whole recorded history, (b) its last 50 ms, where the two schemes can be told apart."""
+    t_end = float(np.asarray(d["implicit"]["time"])[-1])
+    axes = axes_row(fig, 2, titles=[f"{d['speed_m_s']:g} m/s, {d['amplitude_m'] * MM:g} mm / {d['wavelength_m']:g} m",
+                                    "last 50 ms"])
+    for ax, lo in zip(axes, (-np.inf, t_end - 0.05), strict=True):
+        for name, style, c in (("explicit", "-", "tab:orange"), ("implicit", "--", "tab:blue")):
+            r = d[name]
+            t = np.asarray(r["time"])
+            m = t >= lo
+            ax.plot(t[m], np.asarray(r["contact_force"])[m] / 1e3, style, color=c, lw=0.9,
+                    label=f"{name}, dt = {r['time_step_s']:g} s (DAF {r['daf']:.3f})")
+        ax.set_xlabel("time [s]")
+    axes[0].set_ylabel("contact force [kN]")
+    axes[0].legend(fontsize=7, loc="lower left")
+    finish(fig, legend=False)
 
 
 def caption_fig4_5(d: dict[str, Any]) -> str:
@@ -149,12 +154,15 @@ def caption_fig4_9(d: dict[str, Any]) -> str:
     return "; ".join(parts) + "."
 
 
-def _phase_lines(ax, x, phases, index=None, label_suffix="", style="-") -> None:
+#: acceleration and deceleration often coincide: different line styles and markers keep both visible
+PHASE_STYLE = {"acceleration": ("-", "o"), "constant": ("-", "s"), "deceleration": ("--", "x")}
+
+
+def _phase_lines(ax, x, phases) -> None:
     for ph in PHASES:
-        y = np.asarray(phases[ph]["daf"])
-        if index is not None:
-            y = y[index]
-        ax.plot(x, y, style, marker=".", ms=3, lw=1.0, color=PHASE_COLOURS[ph], label=f"{ph}{label_suffix}")
+        ls, marker = PHASE_STYLE[ph]
+        ax.plot(x, np.asarray(phases[ph]["daf"]), ls=ls, marker=marker, ms=4, mfc="none", lw=1.0,
+                color=PHASE_COLOURS[ph], label=ph)
 
 
 def plot_fig4_10(d: dict[str, Any], fig) -> None:
@@ -187,7 +195,7 @@ def plot_fig4_12(d: dict[str, Any], fig) -> None:
 
 FIGURES = (
     FigureSpec("fig4_5", "Fig. 4.5: contact force, implicit against explicit coupling", plot_fig4_5,
-               caption=caption_fig4_5),
+               caption=caption_fig4_5, size=(12.0, 4.0)),
     FigureSpec("fig4_6", "Fig. 4.6: DAF against irregularity amplitude and speed", plot_fig4_6, size=(7.5, 4.8)),
     FigureSpec("fig4_7", "Fig. 4.7: DAF against irregularity wavelength and speed", plot_fig4_7, size=(7.5, 4.8)),
     FigureSpec("fig4_8", "Fig. 4.8: DAF against amplitude for wheel loads 55 and 75 kN", plot_fig4_8,
@@ -235,7 +243,8 @@ def _constant_speed_jumping(name: str, results: dict[str, Any], column: str, key
                                _jumping_note(d, idx)))
     fixed = (f"wavelength {float(d['wavelength_m']):g} m" if key == "amplitude_m"
              else f"amplitude {float(d['amplitude_m']) * MM:g} mm")
-    return Comparison(title=f"Table {name[5]}.{name[7:]}: jumping wheel at constant speed, {fixed}", tolerance="Y/N agree per cell (Y: contact lost after the settling time)",
+    return Comparison(title=f"Table {name[5]}.{name[7:]}: jumping wheel at constant speed, {fixed}",
+                      tolerance="Y/N agree per cell (Y: contact lost after the settling time)",
                       source=printed.source, rows=tuple(rows), verdicts=("agree", "disagree"))
 
 
@@ -327,11 +336,11 @@ def text_values(results: dict[str, Any]) -> Comparison:
 
 
 TABLES = (
-    TableSpec("text", "Values and statements of the text", text_values),
     TableSpec("table4_3", "Table 4.3", table4_3),
     TableSpec("table4_4", "Table 4.4", table4_4),
     TableSpec("table4_5", "Table 4.5", table4_5),
     TableSpec("table4_6", "Table 4.6", table4_6),
     TableSpec("table4_7", "Table 4.7", table4_7),
     TableSpec("table4_8", "Table 4.8", table4_8),
+    TableSpec("text", "Values and statements of the text", text_values),
 )

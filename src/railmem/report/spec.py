@@ -119,7 +119,7 @@ def numeric_row(label: str, railmem: float, thesis: float, *, rel: float | None 
         return Row(label, railmem, thesis, None, False, note or "not a finite value")
     d = float(railmem) - float(thesis)
     ok = (abs_ is not None and abs(d) <= abs_) or (rel is not None and abs(d) <= rel * abs(float(thesis)))
-    parts = [f"{d / thesis:+.2%}"] if thesis else []
+    parts = [f"{d / thesis:+.2%}"] if thesis and d else []
     return Row(label, float(railmem), float(thesis), d, bool(ok), "; ".join(parts + ([note] if note else [])))
 
 

@@ -10,7 +10,7 @@ from typing import Any
 
 from .result import Result
 
-__all__ = ["write_result", "atomic_write_text", "atomic_write_dataset"]
+__all__ = ["write_result", "atomic_write_text", "atomic_write_bytes", "atomic_write_dataset"]
 
 
 def _publish(tmp: str, path: Path) -> None:
@@ -42,6 +42,20 @@ def atomic_write_text(path: Path, text: str) -> None:
     try:
         with os.fdopen(fd, "w", encoding="utf-8") as f:
             f.write(text)
+        _publish(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def atomic_write_bytes(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` through a temporary file in the same folder and an atomic rename."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
         _publish(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
