@@ -295,7 +295,7 @@ def _run_railcars(s: Scenario, progress=None) -> Result:
                             + s.solver.fem_pad, s.mesh.fine_size)
     h = run_railcars(
         tc, rail, train, law, v0=v0, dt=s.solver.time_step,
-        settle=settle + (end if s.motion.kind == "constant" else 0.0), end=end if s.motion.kind != "constant" else 0.0,
+        settle=settle, end=end, constant_speed=s.motion.kind == "constant",
         stop_speed=s.solver.stop_speed, every=s.output.every, snapshot_times=np.array(s.output.snapshot_times),
         irregularity=irr, irregularity_ramp=min(s.solver.irregularity_ramp, 0.5 * settle), scheme=s.solver.scheme,
         tol=s.solver.contact_tolerance, max_iter=s.solver.max_iterations, passes=s.solver.passes,
@@ -303,9 +303,6 @@ def _run_railcars(s: Scenario, progress=None) -> Result:
         end_condition=s.mesh.end_condition, r_out=mesh.x if fem else None, max_duration=s.solver.max_duration,
         progress=progress,
     )
-    if s.motion.kind == "constant":  # results start after the settling time, as for the other models
-        keep = h.time >= -1e-12 + (0.0 if settle == 0 else 0.0)
-        h = _shift_constant(h, settle, end, keep)
     whole = combine_systems(train.systems)
     toml = scenario_to_toml(s)
     ds = to_dataset(h, wheel_car=whole.wheel_car, wheel_position=whole.wheel_position, n_cars=train.n_cars,
@@ -318,11 +315,6 @@ def _run_railcars(s: Scenario, progress=None) -> Result:
     ds = ds.assign_coords(train_dof=("train_dof", [f"car{c}.{b}" for c in range(train.n_cars) for b in
                                                   train.systems[0].dof_body]))
     return Result(dataset=ds, summary=_railcar_summary(h, whole, s), status=h.status, scenario_toml=toml)
-
-
-def _shift_constant(h: History, settle: float, end: float, keep) -> History:
-    """A constant-speed railcar run is all 'settling' in the kernel; its records already start at t = 0."""
-    return h
 
 
 def _braking_distance_bound(s: Scenario, train: TrainArrays) -> float:

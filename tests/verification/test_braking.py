@@ -113,3 +113,14 @@ def test_lagging_the_longitudinal_terms_one_step_is_harmless():
         la = ta[np.argmax(a.dataset.wheel_angular_speed.values[j] <= 0)]
         lb = tb[np.argmax(b.dataset.wheel_angular_speed.values[j] <= 0)]
         assert abs(la - lb) <= 2e-4 + 1e-9
+
+
+def test_railcar_at_constant_speed_on_a_smooth_rail_has_daf_one():
+    """Started from the static equilibrium at 70 m/s, a railcar with its brakes off and the speed held stays
+    there: every wheel's DAF is 1 to the contact tolerance (1e-9 here) and every step is recorded."""
+    res = run(scenario(motion={"kind": "constant"}, irregularity={"kind": "smooth"},
+                       solver={"end": 1.0, "contact_tolerance": 1e-9}, output={"every": 10}))
+    assert res.dataset.sizes["time"] == 501
+    assert np.all(res.dataset.speed.values == 70.0)
+    for w in res.summary["wheels"]:
+        assert w["daf"] == pytest.approx(1.0, abs=1e-8) and not w["contact_lost"]

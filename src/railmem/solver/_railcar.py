@@ -92,7 +92,7 @@ def railcar_train(
     Kinv, Mt, Ct, gt, hs, hr, Hf, hc, mass, res,
     wheel_r0, wheel_car, Kc, law, Rw, Jw, Tb, adh, kappa, cpl,
     irr_a, irr_l, irr_ramp, scheme, tol, max_iter, passes, refresh,
-    v0, stop_speed, n_settle, t_start, t0, n_steps, rec_start, every, snap_steps,
+    v0, stop_speed, n_settle, n_prescribed, t_start, t0, n_steps, rec_start, every, snap_steps,
     z, zd, zdd, u, ud, udd, F, s, V, acc, om, fa, Pc,
     out_t, out_s, out_v, out_a, out_F, out_f, out_om, out_yr, out_u, out_P, snaps, snap_s, info, fstat,
 ):  # pragma: no cover - compiled
@@ -100,7 +100,8 @@ def railcar_train(
     Mt, gt, hs, hr, hc (nc, 10), Ct (nc, 10, 10), Hf (nc, 10, 4), mass (nc,) [kg]; res (3,) Davis
     coefficients per kg; per wheel (4 nc): wheel_r0 [m], wheel_car, Kc, Rw [m], Jw [kg m^2], Tb [N m],
     kappa; adh = (k_A, k_S, mu_0, A, B); cpl (nc - 1, 4) = stiffness, damping, gap, symmetric (0/1). State arrays are
-    updated in place. Returns (n_records, last step, status)."""
+    updated in place. Steps up to ``n_settle`` settle (results start after them); up to ``n_prescribed`` the
+    speed is held at v0 with the brakes off. Returns (n_records, last step, status)."""
     n = pk.shape[0]
     ndof = 2 * n
     nc = mass.size
@@ -180,7 +181,7 @@ def railcar_train(
         if step == n_steps or status != 0:
             break
         step += 1
-        settle = step <= n_settle
+        settle = step <= n_prescribed  # speed prescribed (settling, or a constant-speed run)
         ramp = _ramp(t0 + step * dt - t_start, irr_ramp)
         for c in range(nc):
             Vp[c] = v0 if settle else max(V[c] + dt * acc[c], 0.0)
@@ -200,7 +201,9 @@ def railcar_train(
                 yt[j] = ramp * irregularity_height(irr_a, irr_l, wheel_r0[j] + sp[wheel_car[j]])
             # ---- free response of each car (contact forces zero), lagged longitudinal forcing
             for c in range(nc):
-                fr = mass[c] * (res[0] + res[1] * Vp[c] + res[2] * Vp[c] * Vp[c])
+                # while the speed is held, the cruising train's traction balances its resistance: no
+                # longitudinal force pitches the cars before the brakes are applied
+                fr = 0.0 if settle else mass[c] * (res[0] + res[1] * Vp[c] + res[2] * Vp[c] * Vp[c])
                 pnet = 0.0
                 if c > 0:
                     pnet -= Pc[c - 1]

@@ -92,6 +92,7 @@ def run_railcars(
     max_duration: float = 2000.0,
     chunk: float = 5.0,
     progress=None,
+    constant_speed: bool = False,
 ) -> History:
     """Railcars braking from ``v0`` [m/s]: settle ``settle`` s at v0 with the brakes off, then brake until
     every car is below ``stop_speed`` (``end`` None) or for ``end`` s. ``method`` "mem" or "fem" (``mesh``
@@ -145,6 +146,7 @@ def run_railcars(
     r0 = whole.wheel_r.astype(float)
     t0 = -n_settle * dt
     total_steps = None if end is None else n_settle + int(math.ceil(end / dt - 1e-9))
+    n_prescribed = total_steps if constant_speed and total_steps is not None else n_settle
     cap = n_settle + int(math.ceil(max_duration / dt))
     snap_steps_all = np.clip(n_settle + np.round(np.asarray(snapshot_times) / dt).astype(np.int64), 0, None)
     rec = {k: [] for k in ("t", "s", "v", "a", "F", "f", "om", "yr", "u", "P")}
@@ -177,7 +179,8 @@ def run_railcars(
             r0, wheel_car, Kc, law.code, train.wheel_radius, train.wheel_inertia, train.brake_torque,
             train.adhesion, train.kappa, train.couplers.reshape(-1, 4),
             float(irregularity[0]), float(irregularity[1]), irregularity_ramp, 1 if scheme == "implicit" else 0,
-            tol, max_iter, passes, refresh, float(v0), stop_speed, n_settle - step0, t0, t0 + step0 * dt, n_local,
+            tol, max_iter, passes, refresh, float(v0), stop_speed, n_settle - step0, n_prescribed - step0, t0,
+            t0 + step0 * dt, n_local,
             rec_start_local, every, sel.astype(np.int64),
             z, zd, zdd, u, ud, udd, F, s, V, acc, om, fa, Pc,
             o["t"], o_s, o_v, o_a, o_F, o_f, o_om, o_yr, o_u, o_P, sn, sn_s, info, fstat,

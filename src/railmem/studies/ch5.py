@@ -273,11 +273,13 @@ def _grid_optimum(torques: np.ndarray, distance: np.ndarray) -> np.ndarray:
 def fig5_7(quick: bool = False, workers: int | None = None) -> dict[str, Any]:
     """Braking distance [m] against torque at 50/70/90 m/s, dry: array (speed, torque), NaN at zero torque.
 
-    ``grid_optimal_torque_Nm``: per speed, the grid torque with the shortest distance.
+    ``sliding_count``: how many wheels slide; ``grid_optimal_torque_Nm``: per speed, the grid torque with the
+    shortest distance.
     """
     sw = sweep(SPEEDS, _grid(quick), "dry", workers)
     return {"speeds_m_s": sw["speeds_m_s"], "torque_Nm": sw["torque_Nm"],
             "braking_distance_m": sw["braking_distance_m"], "braking_time_s": sw["braking_time_s"],
+            "sliding_count": sw["sliding"].sum(axis=-1),
             "grid_optimal_torque_Nm": _grid_optimum(sw["torque_Nm"], sw["braking_distance_m"])}
 
 
