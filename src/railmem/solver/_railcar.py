@@ -24,8 +24,7 @@ from ..wheelrail._laws import (
     contact_force,
     contact_stiffness,
     irregularity_height,
-    polach_adhesion,
-    polach_adhesion_dw,
+    polach_core,
 )
 from ..wheelrail._laws import ramp as _ramp
 from ._coupled import _locate, _solve_small, contact_stats
@@ -59,8 +58,11 @@ def _spin(J, R, Tb, dt, om_n, om_start, F, V, kA, kS, mu0, A, B, kappa):  # prag
     """Backward-Euler spin of one wheel: J (om - om_n)/dt = R f(V - R om) - Tb, with om >= 0 (the brake
     cannot drive the wheel backwards: a locked wheel stays locked while R f <= Tb). Newton from
     ``om_start`` inside the bracket [0, max(om_n, V/R) + 1], where the residual changes sign. Returns (om, f)."""
+    if F <= 0.0:  # no contact, no adhesion: the brake alone acts on the wheel
+        return max(om_n - dt * Tb / J, 0.0), 0.0
+    Cc = kappa / (max(V, 1.0e-6) * F ** (1.0 / 3.0))
     if Tb > 0.0:
-        f0 = polach_adhesion(F, V, V, kA, kS, mu0, A, B, kappa)
+        f0, _ = polach_core(F, Cc, V, kA, kS, mu0, A, B)
         if -J * om_n / dt - R * f0 + Tb >= 0.0:
             return 0.0, f0
     lo = 0.0
@@ -68,7 +70,7 @@ def _spin(J, R, Tb, dt, om_n, om_start, F, V, kA, kS, mu0, A, B, kappa):  # prag
     om = min(max(om_start, 0.0), hi)
     f = 0.0
     for _ in range(60):
-        f, df = polach_adhesion_dw(F, V, V - R * om, kA, kS, mu0, A, B, kappa)
+        f, df = polach_core(F, Cc, V - R * om, kA, kS, mu0, A, B)
         r = J * (om - om_n) / dt - R * f + Tb
         if r > 0.0:
             hi = om
@@ -79,10 +81,10 @@ def _spin(J, R, Tb, dt, om_n, om_start, F, V, kA, kS, mu0, A, B, kappa):  # prag
         if not (lo <= nxt <= hi):
             nxt = 0.5 * (lo + hi)
         if abs(nxt - om) <= 1.0e-12 * max(1.0, om):
-            om = nxt
-            break
+            # converged: the force at nxt differs from f by slope x 1e-12 om, far below round-off of the sum
+            return nxt, f
         om = nxt
-    f, _ = polach_adhesion_dw(F, V, V - R * om, kA, kS, mu0, A, B, kappa)
+    f, _ = polach_core(F, Cc, V - R * om, kA, kS, mu0, A, B)
     return om, f
 
 

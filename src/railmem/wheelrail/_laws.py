@@ -74,11 +74,16 @@ def polach_adhesion_dw(F, V, w, kA, kS, mu0, A, B, kappa):  # pragma: no cover -
     """Polach's adhesion force f [N] (as :func:`polach_adhesion`) and its slope df/dw [N s/m] (even in w)."""
     if F <= 0.0:
         return 0.0, 0.0
+    return polach_core(F, kappa / (max(V, 1.0e-6) * F ** (1.0 / 3.0)), w, kA, kS, mu0, A, B)
+
+
+@njit(cache=True)
+def polach_core(F, Cc, w, kA, kS, mu0, A, B):  # pragma: no cover - compiled
+    """(f, df/dw) of Polach's law with Cc = kappa / (V F^(1/3)) precomputed (eps = Cc |w| / mu), F > 0."""
     aw = abs(w)
     ex = math.exp(-B * aw)
     mu = mu0 * ((1.0 - A) * ex + A)
     dmu = -mu0 * (1.0 - A) * B * ex
-    Cc = kappa / (max(V, 1.0e-6) * F ** (1.0 / 3.0))
     eps = Cc * aw / mu
     deps = Cc / mu * (1.0 - aw * dmu / mu)
     ke = kA * eps
