@@ -239,3 +239,155 @@ def test_cli_bad_arguments_exit_code_2_one_line(tmp_path, capsys, argv):
     err = capsys.readouterr().err
     assert len(err.strip().splitlines()) == 1 and err.startswith("railmem: "), err
     assert not (tmp_path / "r").exists()
+
+
+# ------------------------------------------------------------------------------------------- chapters 5 and 6
+def _curve(n_rows: int, torques) -> np.ndarray:
+    return 1.2 + 0.1 * rng.random((n_rows, len(torques)))
+
+
+def _profiles(n: int = 60) -> dict:
+    r = np.linspace(-40.0, 30.0, n)
+    w = -3.6e-3 * np.exp(-0.3 * np.abs(r))
+    w2 = np.stack([w, w])
+    return {"torque_Nm": 25e3, "speed_m_s": 70.0, "snapshot_times_s": np.array([0.5, 1.0]), "r": r, "mem": w2,
+            "fem": w2 * (1 + 1e-4), "max_difference_m": np.array([5e-7, 6e-7]),
+            "max_relative_difference": np.array([1.4e-4, 1.6e-4]), "mem_wall_time_s": 0.2, "fem_wall_time_s": 0.7,
+            "mem_n_dof": 330, "fem_n_dof": 1670, "wall_time_ratio": 3.5}
+
+
+def fake_ch5() -> dict:
+    """Chapter-5 data of the study's shapes; Table 5.3 and the torques are the thesis's own printed values."""
+    printed = read_table("table5_3").rows
+    torques = np.array([float(r["torque_kNm"]) * 1e3 for r in printed])
+    onset = np.array([[float(r[f"ts_wheel{p}_s"]) if r[f"ts_wheel{p}_s"] != "-" else np.nan for p in (1, 2, 3, 4)]
+                      for r in printed])
+    t5_3 = {"speed_m_s": 70.0, "condition": "dry", "torque_Nm": torques,
+            "braking_time_s": np.array([float(r["braking_time_s"]) for r in printed]),
+            "braking_distance_m": 35.0 * torques / 1e3, "sliding_onset_s": onset, "sliding": np.isfinite(onset),
+            "sliding_order": [[p + 1 for p in np.argsort(o) if np.isfinite(o[p])] for o in onset]}
+    grid = np.array([0.0, 4e3, 8e3, 11e3, 14e3, 20e3])
+    speeds = np.array([50.0, 70.0, 90.0])
+    t = np.linspace(0.0, 27.0, 500)
+    sweep = {"speeds_m_s": speeds, "torque_Nm": grid}
+    limits = {}
+    for r in read_table("ch5_torques").rows:
+        crit = float(r["critical_kNm"]) * 1e3 if r["critical_kNm"] else 7.1e3
+        limits[f"{float(r['speed_m_s']):g} m/s {r['condition']}"] = {
+            "speed_m_s": float(r["speed_m_s"]), "condition": r["condition"], "resolution_Nm": 500.0, "runs": 12,
+            "optimal_torque_Nm": float(r["optimal_kNm"]) * 1e3, "critical_torque_Nm": crit, "bracket_Nm": (4e3, 25e3)}
+    lead70 = np.array([1.347, 1.40, 1.45, 1.47, 1.46, 1.44])
+    return {
+        "table5_3": t5_3,
+        "fig5_3": _profiles(),
+        "fig5_4": {"torque_Nm": 11e3, "speed_m_s": 70.0, "time": t, "speed": 70.0 * (1 - t / 27.0),
+                   "deceleration": 2.6 + 0.1 * np.sin(t * 50), "mean_deceleration": np.full(t.size, 2.6),
+                   "mean_window_s": 0.5, "wheel_angular_speed": np.stack([152.0 * (1 - t / 27.0)] * 4),
+                   "braking_time_s": 26.9, "braking_distance_m": 940.0,
+                   "sliding_onset_s": np.array([np.nan, 3.7, np.nan, 3.4]), "early_peak_mean_deceleration_m_s2": 2.9,
+                   "early_peak_time_s": 0.3, "plateau_deceleration_m_s2": 2.5, "final_mean_deceleration_m_s2": 3.1,
+                   "max_deceleration_m_s2": 3.5},
+        "fig5_6": {**sweep, "trailing": 30 * rng.random((3, 6)), "leading": 30 * rng.random((3, 6))},
+        "fig5_7": {**sweep, "braking_distance_m": 1000 + 500 * rng.random((3, 6)),
+                   "grid_optimal_torque_Nm": np.array([11e3, 11e3, 8e3])},
+        "fig5_8": {**sweep, "trailing": _curve(3, grid), "leading": np.stack([lead70 - 0.2, lead70, lead70 + 0.6])},
+        "fig5_9": {"speed_m_s": 70.0, "torque_Nm": grid, "dry": 30 * rng.random(6), "wet": 50 * rng.random(6)},
+        "fig5_10": {"speed_m_s": 70.0, "torque_Nm": grid, "dry": 1000 + 500 * rng.random(6),
+                    "wet": 1500 + 500 * rng.random(6), "grid_optimal_torque_Nm": {"dry": 11e3, "wet": 4e3}},
+        "fig5_11": {"speed_m_s": 70.0, "torque_Nm": grid, "dry": lead70, "wet": lead70 - 0.05},
+        "torque_limits": limits,
+    }
+
+
+def _peaks(grid) -> dict:
+    comp = 100e3 * np.exp(-(((np.asarray(grid) - 13e3) / 2e3) ** 2))
+    return {"torque_Nm": np.asarray(grid), "max_tension_N": comp / 4, "max_compression_N": comp}
+
+
+def fake_ch6() -> dict:
+    """Chapter-6 data of the study's shapes; Tables 6.1-6.3 are the thesis's printed values."""
+    t61 = read_table("table6_1").rows
+    t63 = read_table("table6_3").rows
+    cols = ("first_stiffness_N_m", "first_damping_N_s_m", "passenger_stiffness_N_m", "passenger_damping_N_s_m")
+    t62 = {r["torque"]: r for r in read_table("table6_2").rows}
+    names = {"single": "single_railcar_kNm", "second": "second_passenger_railcar_kNm",
+             "first": "first_passenger_railcar_kNm", "locomotive": "locomotive_kNm"}
+    grid = np.array([9e3, 11e3, 12.5e3, 13.5e3, 15e3, 18e3])
+    t = np.linspace(0.0, 10.0, 400)
+    hist = np.stack([np.sin(t + k) for k in range(3)])
+    pair = {"single": np.sin(t), "train": np.sin(t) + 0.1}
+    stiff = np.array([3.9e7, 6.05e7, 10e7, 14e7, 18e7])
+    return {
+        "table6_1": {k: {"stiffness": float(r["stiffness_N_m"]), "damping": float(r["damping_N_s_m"]),
+                         "gap": float(r["gap_m"])} for k, r in zip(("first", "passenger"), t61, strict=True)},
+        "table6_3": {"case": np.arange(1, 9), **{c: np.array([float(r[c]) for r in t63]) for c in cols}},
+        "table6_2": {"speed_m_s": 70.0, "condition": "dry", "resolution_Nm": 750.0, "runs": 20,
+                     "rows": {k: {n: float(t62[k][c]) * 1e3 for n, c in names.items()} for k in t62},
+                     "passenger_below_locomotive_percent": {"optimal": 5.0, "critical": 7.4}},
+        "fig6_5": {**_profiles(), "n_cars": 2, "mem_locked_at_snapshot": np.array([[False] * 8, [True] * 8])},
+        "fig6_6": {"torque_Nm": 13e3, "speed_m_s": 70.0, "n_cars": np.array([2, 3, 4]), "time": t,
+                   "coupler_force": 1e5 * hist, "acceleration": hist, "rear_bogie_pitch": 1e-3 * hist,
+                   "window_s": 10.0, "distance_to_4_cars": {k: np.array([0.5, 0.05, 0.0]) for k in
+                                                            ("coupler_force", "acceleration", "rear_bogie_pitch")}},
+        "fig6_7": {"time": t, "acceleration": pair, "rear_bogie_pitch": {k: 1e-3 * v for k, v in pair.items()},
+                   "first_spike_s": 2.0, "max_difference_before_m_s2": 0.01,
+                   "max_acceleration_m_s2": {"single": 0.5, "train": 3.2}},
+        "fig6_8": {"time": t, "trailing": {k: 7e4 + 1e4 * v for k, v in pair.items()},
+                   "leading": {k: 7e4 + 1e4 * v for k, v in pair.items()}, "spike_time_s": 2.1,
+                   "at_spike": {"trailing": -0.06, "leading": 0.04}},
+        "fig6_9": {"torque_Nm": grid, **{m: {"trailing": 30 * rng.random(6), "leading": 30 * rng.random(6)}
+                                         for m in ("single", "train")}},
+        "fig6_10": {**_peaks(grid), "second_coupler": _peaks(grid), "peak_torque_Nm": 13.5e3,
+                    "peak_compression_N": 1e5, "compression_to_tension_at_peak": 4.0,
+                    "compression_to_tension_overall": 4.0, "high_torque_relative_force": 0.02, "end": 10.0},
+        "fig6_11": {"torque_Nm": 13e3, "gap_m": np.array([0.0, 0.005, 0.02, 0.04]), "case": np.array([1, 2, 4, 6, 8]),
+                    "first_stiffness_N_m": stiff, "max_acceleration_m_s2": np.outer([0.5, 1, 2, 3], stiff / 6e7),
+                    "max_compression_N": np.outer([1, 2, 3, 4], stiff / 1e3)},
+        "fig6_12": {"torque_Nm": grid, "locomotive_wheel_load_N": 75e3, "55 kN": _peaks(grid), "69 kN": _peaks(grid)},
+        "fig6_13": {"dry": {**_peaks(grid), "peak_torque_Nm": 13.5e3},
+                    "wet": {**_peaks(grid), "peak_torque_Nm": 7.5e3}},
+        "fig6_14": {"speeds_m_s": np.array([50.0, 70.0, 90.0]), "torque_Nm": grid,
+                    "max_compression_N": np.stack([_peaks(grid)["max_compression_N"] * f for f in (1.2, 1.0, 0.8)]),
+                    "peak_compression_N": np.array([1.2e5, 1e5, 0.8e5])},
+        "fig6_15": {"torque_Nm": grid, "all cars": _peaks(grid), "locomotive only": _peaks(grid)},
+        "comfort_limit": {"stiffness": {"critical_stiffness_N_m": {"0 mm": None, "5 mm": None, "20 mm": 1.2e8,
+                                                                   "40 mm": 8e7}}},
+    }
+
+
+def test_ch5_ch6_pages_from_fabricated_data(tmp_path):
+    from railmem.report import ch5 as rep5
+    from railmem.report import ch6 as rep6
+
+    d5, d6 = fake_ch5(), fake_ch6()
+    page = report.write_report({5: d5, 6: d6}, tmp_path, quick=True).read_text(encoding="utf-8")
+    assert 'class="error"' not in page
+    for spec in (*rep5.FIGURES, *rep6.FIGURES):
+        assert (tmp_path / f"{spec.id}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n", spec.id
+    assert [s.id for s in rep5.FIGURES] == ["fig5_3", "fig5_4", *(f"fig5_{n}" for n in range(6, 12))]
+    assert [s.id for s in rep6.FIGURES] == [f"fig6_{n}" for n in range(5, 16)]
+    # the thesis's own values pass everywhere; one cell per printed value of Table 5.3
+    t53 = rep5.table5_3(d5)
+    assert len(t53.rows) == 9 * 5 and t53.failed == 0 and t53.passed == 45
+    tq = rep5.torques(d5)
+    assert tq.failed == 0 and sum(r.ok is None for r in tq.rows) == 1  # the wet critical torque: not printed
+    text5 = rep5.text_values(d5)
+    ratio = next(r for r in text5.rows if "wall time" in r.label)
+    assert ratio.ok is None  # information, not pass/fail
+    for name in ("table6_1", "table6_2", "table6_3"):
+        c = getattr(rep6, name)(d6)
+        assert c.failed == 0 and c.passed > 0, name
+    assert rep6.table6_3(d6).passed == 32
+    # a wheel that slides in railmem and not in the thesis, and a braking time 5 % off, fail
+    d5["table5_3"]["sliding"][0, 0] = True
+    d5["table5_3"]["sliding_onset_s"][0, 0] = 100.0
+    d5["table5_3"]["braking_time_s"][1] *= 1.05
+    assert rep5.table5_3(d5).failed == 2
+    # quick mode leaves out 1 kN m: its row is shown as not run, not as a failure
+    d5 = fake_ch5()
+    t = d5["table5_3"]
+    keep = t["torque_Nm"] > 2e3
+    d5["table5_3"] = {k: (v[keep] if isinstance(v, np.ndarray) else [x for x, m in zip(v, keep, strict=True) if m]
+                          if isinstance(v, list) else v) for k, v in t.items()}
+    t53 = rep5.table5_3(d5)
+    assert t53.failed == 0 and t53.rows[0].railmem == "not run" and t53.rows[0].ok is None
