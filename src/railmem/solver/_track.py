@@ -33,7 +33,7 @@ def newmark_constants(beta, gamma, dt):  # pragma: no cover - compiled
             gamma / beta - 1.0, dt * (gamma / (2.0 * beta) - 1.0))
 
 
-@njit(**_OPTS)
+@njit(inline="always", **_OPTS)
 def newmark_update(z, zd, zdd, znew, dt, gamma, a0, a2, a3, limit):  # pragma: no cover - compiled
     """Eqs. 3.14-3.15: new acceleration and velocity from the new displacement; state updated in place.
     Returns True if the new displacement is not finite or exceeds ``limit`` (a blow-up)."""
@@ -69,7 +69,7 @@ def new_workspace(n_nodes: int) -> tuple[np.ndarray, np.ndarray]:
     return np.zeros((n_nodes, N_FAC)), np.zeros(2 * n_nodes)
 
 
-@njit(**_OPTS)
+@njit(inline="always", **_OPTS)
 def factor_solve_step(pk, v, a, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, x):  # pragma: no cover
     """One MEM Newmark step: K_eff(v, a) x = p + h, with h the history part (stored in ``h``).
 
@@ -82,7 +82,7 @@ def factor_solve_step(pk, v, a, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, x
     return True
 
 
-@njit(**_OPTS)
+@njit(inline="always", **_OPTS)
 def factor_forward(pk, v, a, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, x):  # pragma: no cover
     """The first pass of :func:`factor_solve_step`: factors into ``fac``, history part into ``h``, and
     the forward-substituted right-hand side into ``x``; ``_back`` finishes the solve."""
@@ -225,7 +225,7 @@ def factor_forward(pk, v, a, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, x): 
     return True
 
 
-@njit(**_OPTS)
+@njit(inline="always", **_OPTS)
 def history_rhs(pk, v, z, zd, zdd, a0, a2, a3, a1, a4, a5, h):  # pragma: no cover - compiled
     """h = M (a0 z + a2 z' + a3 z'') + (C0 + v C1)(a1 z + a4 z' + a5 z''): the right-hand side of a step
     whose matrix is factorised already (the fixed-frame FEM, v = 0)."""
@@ -260,7 +260,7 @@ def factor_only(pk, v, a, fac):  # pragma: no cover - compiled
     return factor_forward(pk, v, a, z, z, z, z, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, fac, h, h)
 
 
-@njit(**_OPTS)
+@njit(inline="always", **_OPTS)
 def _back(fac, x):  # pragma: no cover - compiled
     n = fac.shape[0]
     b0 = 0.0
@@ -279,7 +279,7 @@ def _back(fac, x):  # pragma: no cover - compiled
         x[2 * i + 1] = b1
 
 
-@njit(**_OPTS)
+@njit(inline="always", **_OPTS)
 def resolve(fac, f, x):  # pragma: no cover - compiled
     """Solve K_eff x = f again with the factors of the last :func:`factor_solve_step` (f, x may alias)."""
     n = fac.shape[0]
