@@ -11,6 +11,7 @@ $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -e ".[all]"
+	rm -rf $(NUMBA_CACHE_DIR)
 	touch $(STAMP)
 
 run: $(STAMP)
