@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import scipy.linalg
 
-from railmem.solver._banded import combine, factor, factor_solve, matvec_add, new_factors
+from railmem.solver._banded import factor, factor_solve, matvec_add, new_factors
 from railmem.solver._track import factor_solve_step, new_workspace, pack_parts
 from railmem.solver.mem import end_constraints, stack_parts
 from railmem.solver.newmark import Newmark
@@ -302,13 +302,9 @@ def banded_storage(D: np.ndarray, lower: int, upper: int) -> np.ndarray:
     return ab
 
 
-def test_combine_and_matvec(mesh):
+def test_matvec(mesh):
     P = assemble_parts(mesh, DAMPED)
-    stack = np.ascontiguousarray(np.stack([P.K0, P.K1, P.K2, P.K3]))
-    coeffs = np.array([1.0, 120.0, 120.0**2, -7.0])
-    out = np.empty_like(P.K0)
-    combine(stack, coeffs, out)
-    assert rel(out, P.matrices(120.0, -7.0)[2]) < EXACT
+    out = np.ascontiguousarray(P.matrices(120.0, -7.0)[2])
     x = np.random.default_rng(3).standard_normal(mesh.n_dof)
     y = np.ones(mesh.n_dof)
     matvec_add(out, x, y, -2.0)

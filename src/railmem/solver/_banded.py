@@ -16,23 +16,9 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-__all__ = ["combine", "factor", "solve", "factor_solve", "matvec_add", "new_factors"]
+__all__ = ["factor", "solve", "factor_solve", "matvec_add", "new_factors"]
 
 _OPTS = dict(cache=True, fastmath={"contract", "arcp", "reassoc", "nsz"}, nogil=True)
-
-
-@njit(**_OPTS)
-def combine(parts, coeffs, out):  # pragma: no cover - compiled
-    """out = sum_p coeffs[p] * parts[p], over block arrays of shape (4, n, 2, 2)."""
-    n = out.shape[1]
-    for k in range(4):
-        for i in range(n):
-            for a in range(2):
-                for b in range(2):
-                    s = 0.0
-                    for p in range(parts.shape[0]):
-                        s += coeffs[p] * parts[p, k, i, a, b]
-                    out[k, i, a, b] = s
 
 
 def new_factors(n_nodes: int) -> np.ndarray:
