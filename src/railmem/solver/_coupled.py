@@ -105,7 +105,7 @@ def coupled_vertical(
     info receives (total contact iterations, largest per step); fstat (n_w, 3) the contact forces' maximum,
     minimum and the number of steps without contact, over every step from ``rec_start`` on.
     """
-    n = pk.shape[0]
+    n = pk.shape[1]
     ndof = 2 * n
     nt = Mt.size
     nw = wheel_r.size

@@ -49,7 +49,7 @@ def mem_moving_loads(
     step is recorded into out_*, and the whole deflection at the steps in ``snap_steps`` into ``snaps``.
     Returns (n_records, last step, status).
     """
-    n = pk.shape[0]
+    n = pk.shape[1]
     ndof = 2 * n
     a0, a1, a2, a3, a4, a5 = newmark_constants(beta, gamma, dt)
     fac = np.zeros((n, N_FAC))
@@ -100,7 +100,7 @@ def fem_moving_loads(
     The loads sit at x = s(t) + load_r and are spread on their element through the shape functions
     (thesis section 3.6); the matrices are constant (the packed parts at s' = s'' = 0), factorised once.
     """
-    n = pk.shape[0]
+    n = pk.shape[1]
     ndof = 2 * n
     a0, a1, a2, a3, a4, a5 = newmark_constants(beta, gamma, dt)
     fac = np.zeros((n, N_FAC))

@@ -104,7 +104,7 @@ def railcar_train(
     kappa; adh = (k_A, k_S, mu_0, A, B); cpl (nc - 1, 4) = stiffness, damping, gap, symmetric (0/1). State arrays are
     updated in place. Steps up to ``n_settle`` settle (results start after them); up to ``n_prescribed`` the
     speed is held at v0 with the brakes off. Returns (n_records, last step, status)."""
-    n = pk.shape[0]
+    n = pk.shape[1]
     ndof = 2 * n
     nc = mass.size
     nw = wheel_r0.size

@@ -15,13 +15,15 @@ import numpy as np
 from numba import njit
 
 __all__ = ["pack_parts", "new_workspace", "factor_solve_step", "factor_forward", "factor_only", "history_rhs",
-           "newmark_constants", "newmark_update", "resolve", "N_PACK", "N_FAC"]
+           "newmark_constants", "newmark_update", "resolve", "N_PARTS", "N_COL", "N_FAC"]
 
-# offsets in a packed row: 12 = blocks k = 0, 1, 2 (sub, diag, super) x 4 entries; KV has 16 (with U2)
-_KB, _KV, _KV2, _KA, _M, _C0, _C1 = 0, 12, 28, 40, 52, 64, 76
-N_PACK = 88
-# factor row: X (4), Dinv (4), U1' (4), U2 (4)
-N_FAC = 16
+# packed parts pk[part, i, c]: row i of each part, c = 4 k + (2x2 entry) for blocks k = 0, 1, 2 (sub, diag,
+# super) and k = 3 (second super-diagonal, K1 only; zero elsewhere)
+_KB, _KV, _KV2, _KA, _M, _C0, _C1 = 0, 1, 2, 3, 4, 5, 6
+N_PARTS = 7
+N_COL = 16
+# factor row: X (4), Dinv (4), U1' (4), U2 (4); before the elimination reaches row i it holds K_eff's row i
+N_FAC = N_COL
 
 _OPTS = dict(cache=True, fastmath={"contract", "arcp", "reassoc", "nsz"}, nogil=True)
 
@@ -49,19 +51,20 @@ def newmark_update(z, zd, zdd, znew, dt, gamma, a0, a2, a3, limit):  # pragma: n
 
 
 def pack_parts(stack: np.ndarray, a0: float, a1: float, piecewise: bool = False) -> np.ndarray:
-    """Pack the parts (7, 4, n, 2, 2) = M, C0, C1, K0, K1, K2, K3 node-major for the Newmark constants a0, a1.
+    """Pack the parts (7, 4, n, 2, 2) = M, C0, C1, K0, K1, K2, K3 for the Newmark constants a0, a1.
 
+    Returns pk (7, n, 16): KB, KV, KV2, KA, M, C0, C1, each node-major with its 16 coefficients of row i
+    contiguous, so that combining K_eff = KB + v KV + v^2 KV2 + a KA is one flat, vectorisable loop.
     ``piecewise`` zeroes the s'' part (the piecewise-constant-speed MEM of Koh et al. 2003).
     """
     M, C0, C1, K0, K1, K2, K3 = stack
     n = M.shape[1]
-    rows = lambda B, k=3: B[:k].transpose(1, 0, 2, 3).reshape(n, 4 * k)  # noqa: E731
     if np.any(M[3]) or np.any(C0[3]) or np.any(C1[3]) or np.any(K0[3]) or np.any(K2[3]) or np.any(K3[3]):
         raise ValueError("only K1 may have a second super-diagonal")
-    pk = np.concatenate(
-        [rows(K0 + a0 * M + a1 * C0), rows(K1 + a1 * C1, 4), rows(K2), rows(0.0 * K3 if piecewise else K3),
-         rows(M), rows(C0), rows(C1)], axis=1)
-    return np.ascontiguousarray(pk)
+    if np.any(stack[:, 0, 0]) or np.any(stack[:, 2:, -1]) or np.any(stack[:, 3, -2]):
+        raise ValueError("the first row has no sub-diagonal block and the last rows no super-diagonal ones")
+    parts = (K0 + a0 * M + a1 * C0, K1 + a1 * C1, K2, 0.0 * K3 if piecewise else K3, M, C0, C1)
+    return np.ascontiguousarray(np.stack([B.transpose(1, 0, 2, 3).reshape(n, N_COL) for B in parts]))
 
 
 def new_workspace(n_nodes: int) -> tuple[np.ndarray, np.ndarray]:
@@ -86,8 +89,17 @@ def factor_solve_step(pk, v, a, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, x
 def factor_forward(pk, v, a, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, x):  # pragma: no cover
     """The first pass of :func:`factor_solve_step`: factors into ``fac``, history part into ``h``, and
     the forward-substituted right-hand side into ``x``; ``_back`` finishes the solve."""
-    n = pk.shape[0]
+    n = pk.shape[1]
     v2 = v * v
+    # K_eff = KB + v KV + v^2 KV2 + a KA into fac, one flat loop (SIMD); the elimination overwrites it row by row
+    flat = pk.reshape(N_PARTS, n * N_COL)
+    kb = flat[_KB]
+    kv = flat[_KV]
+    kv2 = flat[_KV2]
+    ka = flat[_KA]
+    kf = fac.reshape(n * N_COL)
+    for q in range(n * N_COL):
+        kf[q] = kb[q] + v * kv[q] + v2 * kv2[q] + a * ka[q]
     # u_j, w_j of node j (Newmark vectors) computed on the fly for j = i - 1, i, i + 1
     up0 = 0.0
     up1 = 0.0
@@ -113,29 +125,23 @@ def factor_forward(pk, v, a, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, x): 
     y0 = 0.0
     y1 = 0.0
     for i in range(n):
-        r = pk[i]
-        if i + 1 < n:
-            j = 2 * i + 2
-            un0 = a0 * z[j] + a2 * zd[j] + a3 * zdd[j]
-            un1 = a0 * z[j + 1] + a2 * zd[j + 1] + a3 * zdd[j + 1]
-            wn0 = a1 * z[j] + a4 * zd[j] + a5 * zdd[j]
-            wn1 = a1 * z[j + 1] + a4 * zd[j + 1] + a5 * zdd[j + 1]
-        else:
-            un0 = 0.0
-            un1 = 0.0
-            wn0 = 0.0
-            wn1 = 0.0
+        # node i + 1 (the last row reads itself again: its super-diagonal coefficients are zero, no branch)
+        j = min(2 * i + 2, 2 * n - 2)
+        un0 = a0 * z[j] + a2 * zd[j] + a3 * zdd[j]
+        un1 = a0 * z[j + 1] + a2 * zd[j + 1] + a3 * zdd[j + 1]
+        wn0 = a1 * z[j] + a4 * zd[j] + a5 * zdd[j]
+        wn1 = a1 * z[j + 1] + a4 * zd[j + 1] + a5 * zdd[j + 1]
         # history part of row i: M u + (C0 + v C1) w over blocks (i-1, i, i+1)
-        h0 = (r[_M + 0] * up0 + r[_M + 1] * up1 + r[_M + 4] * uc0 + r[_M + 5] * uc1
-              + r[_M + 8] * un0 + r[_M + 9] * un1
-              + (r[_C0 + 0] + v * r[_C1 + 0]) * wp0 + (r[_C0 + 1] + v * r[_C1 + 1]) * wp1
-              + (r[_C0 + 4] + v * r[_C1 + 4]) * wc0 + (r[_C0 + 5] + v * r[_C1 + 5]) * wc1
-              + (r[_C0 + 8] + v * r[_C1 + 8]) * wn0 + (r[_C0 + 9] + v * r[_C1 + 9]) * wn1)
-        h1 = (r[_M + 2] * up0 + r[_M + 3] * up1 + r[_M + 6] * uc0 + r[_M + 7] * uc1
-              + r[_M + 10] * un0 + r[_M + 11] * un1
-              + (r[_C0 + 2] + v * r[_C1 + 2]) * wp0 + (r[_C0 + 3] + v * r[_C1 + 3]) * wp1
-              + (r[_C0 + 6] + v * r[_C1 + 6]) * wc0 + (r[_C0 + 7] + v * r[_C1 + 7]) * wc1
-              + (r[_C0 + 10] + v * r[_C1 + 10]) * wn0 + (r[_C0 + 11] + v * r[_C1 + 11]) * wn1)
+        h0 = (pk[_M, i, 0] * up0 + pk[_M, i, 1] * up1 + pk[_M, i, 4] * uc0 + pk[_M, i, 5] * uc1
+              + pk[_M, i, 8] * un0 + pk[_M, i, 9] * un1
+              + (pk[_C0, i, 0] + v * pk[_C1, i, 0]) * wp0 + (pk[_C0, i, 1] + v * pk[_C1, i, 1]) * wp1
+              + (pk[_C0, i, 4] + v * pk[_C1, i, 4]) * wc0 + (pk[_C0, i, 5] + v * pk[_C1, i, 5]) * wc1
+              + (pk[_C0, i, 8] + v * pk[_C1, i, 8]) * wn0 + (pk[_C0, i, 9] + v * pk[_C1, i, 9]) * wn1)
+        h1 = (pk[_M, i, 2] * up0 + pk[_M, i, 3] * up1 + pk[_M, i, 6] * uc0 + pk[_M, i, 7] * uc1
+              + pk[_M, i, 10] * un0 + pk[_M, i, 11] * un1
+              + (pk[_C0, i, 2] + v * pk[_C1, i, 2]) * wp0 + (pk[_C0, i, 3] + v * pk[_C1, i, 3]) * wp1
+              + (pk[_C0, i, 6] + v * pk[_C1, i, 6]) * wc0 + (pk[_C0, i, 7] + v * pk[_C1, i, 7]) * wc1
+              + (pk[_C0, i, 10] + v * pk[_C1, i, 10]) * wn0 + (pk[_C0, i, 11] + v * pk[_C1, i, 11]) * wn1)
         h[2 * i] = h0
         h[2 * i + 1] = h1
         f0 = p[2 * i] + h0
@@ -149,45 +155,39 @@ def factor_forward(pk, v, a, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, x): 
         wc0 = wn0
         wc1 = wn1
         # K_eff blocks of row i
-        l00 = r[_KB + 0] + v * r[_KV + 0] + v2 * r[_KV2 + 0] + a * r[_KA + 0]
-        l01 = r[_KB + 1] + v * r[_KV + 1] + v2 * r[_KV2 + 1] + a * r[_KA + 1]
-        l10 = r[_KB + 2] + v * r[_KV + 2] + v2 * r[_KV2 + 2] + a * r[_KA + 2]
-        l11 = r[_KB + 3] + v * r[_KV + 3] + v2 * r[_KV2 + 3] + a * r[_KA + 3]
-        d00 = r[_KB + 4] + v * r[_KV + 4] + v2 * r[_KV2 + 4] + a * r[_KA + 4]
-        d01 = r[_KB + 5] + v * r[_KV + 5] + v2 * r[_KV2 + 5] + a * r[_KA + 5]
-        d10 = r[_KB + 6] + v * r[_KV + 6] + v2 * r[_KV2 + 6] + a * r[_KA + 6]
-        d11 = r[_KB + 7] + v * r[_KV + 7] + v2 * r[_KV2 + 7] + a * r[_KA + 7]
-        u00 = r[_KB + 8] + v * r[_KV + 8] + v2 * r[_KV2 + 8] + a * r[_KA + 8]
-        u01 = r[_KB + 9] + v * r[_KV + 9] + v2 * r[_KV2 + 9] + a * r[_KA + 9]
-        u10 = r[_KB + 10] + v * r[_KV + 10] + v2 * r[_KV2 + 10] + a * r[_KA + 10]
-        u11 = r[_KB + 11] + v * r[_KV + 11] + v2 * r[_KV2 + 11] + a * r[_KA + 11]
-        s00 = v * r[_KV + 12]
-        s01 = v * r[_KV + 13]
-        s10 = v * r[_KV + 14]
-        s11 = v * r[_KV + 15]
-        g = fac[i]
-        if i > 0:
-            x00 = l00 * p00 + l01 * p10
-            x01 = l00 * p01 + l01 * p11
-            x10 = l10 * p00 + l11 * p10
-            x11 = l10 * p01 + l11 * p11
-            d00 -= x00 * q00 + x01 * q10
-            d01 -= x00 * q01 + x01 * q11
-            d10 -= x10 * q00 + x11 * q10
-            d11 -= x10 * q01 + x11 * q11
-            u00 -= x00 * w200 + x01 * w210
-            u01 -= x00 * w201 + x01 * w211
-            u10 -= x10 * w200 + x11 * w210
-            u11 -= x10 * w201 + x11 * w211
-            f0 -= x00 * y0 + x01 * y1
-            f1 -= x10 * y0 + x11 * y1
-        else:
-            x00 = 0.0
-            x01 = 0.0
-            x10 = 0.0
-            x11 = 0.0
+        l00 = fac[i, 0]
+        l01 = fac[i, 1]
+        l10 = fac[i, 2]
+        l11 = fac[i, 3]
+        d00 = fac[i, 4]
+        d01 = fac[i, 5]
+        d10 = fac[i, 6]
+        d11 = fac[i, 7]
+        u00 = fac[i, 8]
+        u01 = fac[i, 9]
+        u10 = fac[i, 10]
+        u11 = fac[i, 11]
+        s00 = fac[i, 12]
+        s01 = fac[i, 13]
+        s10 = fac[i, 14]
+        s11 = fac[i, 15]
+        # row 0 has no sub-diagonal block and the "previous" factors start at zero: no branch
+        x00 = l00 * p00 + l01 * p10
+        x01 = l00 * p01 + l01 * p11
+        x10 = l10 * p00 + l11 * p10
+        x11 = l10 * p01 + l11 * p11
+        d00 -= x00 * q00 + x01 * q10
+        d01 -= x00 * q01 + x01 * q11
+        d10 -= x10 * q00 + x11 * q10
+        d11 -= x10 * q01 + x11 * q11
+        u00 -= x00 * w200 + x01 * w210
+        u01 -= x00 * w201 + x01 * w211
+        u10 -= x10 * w200 + x11 * w210
+        u11 -= x10 * w201 + x11 * w211
+        f0 -= x00 * y0 + x01 * y1
+        f1 -= x10 * y0 + x11 * y1
         det = d00 * d11 - d01 * d10
-        if not (abs(det) > 0.0) or not np.isfinite(det):
+        if not (0.0 < abs(det) < np.inf):
             return False
         inv = 1.0 / det
         p00 = d11 * inv
@@ -204,22 +204,22 @@ def factor_forward(pk, v, a, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, x): 
         w211 = s11
         y0 = f0
         y1 = f1
-        g[0] = x00
-        g[1] = x01
-        g[2] = x10
-        g[3] = x11
-        g[4] = p00
-        g[5] = p01
-        g[6] = p10
-        g[7] = p11
-        g[8] = u00
-        g[9] = u01
-        g[10] = u10
-        g[11] = u11
-        g[12] = s00
-        g[13] = s01
-        g[14] = s10
-        g[15] = s11
+        fac[i, 0] = x00
+        fac[i, 1] = x01
+        fac[i, 2] = x10
+        fac[i, 3] = x11
+        fac[i, 4] = p00
+        fac[i, 5] = p01
+        fac[i, 6] = p10
+        fac[i, 7] = p11
+        fac[i, 8] = u00
+        fac[i, 9] = u01
+        fac[i, 10] = u10
+        fac[i, 11] = u11
+        fac[i, 12] = s00
+        fac[i, 13] = s01
+        fac[i, 14] = s10
+        fac[i, 15] = s11
         x[2 * i] = f0
         x[2 * i + 1] = f1
     return True
@@ -229,9 +229,8 @@ def factor_forward(pk, v, a, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, x): 
 def history_rhs(pk, v, z, zd, zdd, a0, a2, a3, a1, a4, a5, h):  # pragma: no cover - compiled
     """h = M (a0 z + a2 z' + a3 z'') + (C0 + v C1)(a1 z + a4 z' + a5 z''): the right-hand side of a step
     whose matrix is factorised already (the fixed-frame FEM, v = 0)."""
-    n = pk.shape[0]
+    n = pk.shape[1]
     for i in range(n):
-        r = pk[i]
         h0 = 0.0
         h1 = 0.0
         for k in range(3):
@@ -243,10 +242,10 @@ def history_rhs(pk, v, z, zd, zdd, a0, a2, a3, a1, a4, a5, h):  # pragma: no cov
             w0 = a1 * z[2 * j] + a4 * zd[2 * j] + a5 * zdd[2 * j]
             w1 = a1 * z[2 * j + 1] + a4 * zd[2 * j + 1] + a5 * zdd[2 * j + 1]
             o = 4 * k
-            h0 += (r[_M + o] * u0 + r[_M + o + 1] * u1 + (r[_C0 + o] + v * r[_C1 + o]) * w0
-                   + (r[_C0 + o + 1] + v * r[_C1 + o + 1]) * w1)
-            h1 += (r[_M + o + 2] * u0 + r[_M + o + 3] * u1 + (r[_C0 + o + 2] + v * r[_C1 + o + 2]) * w0
-                   + (r[_C0 + o + 3] + v * r[_C1 + o + 3]) * w1)
+            h0 += (pk[_M, i, o] * u0 + pk[_M, i, o + 1] * u1 + (pk[_C0, i, o] + v * pk[_C1, i, o]) * w0
+                   + (pk[_C0, i, o + 1] + v * pk[_C1, i, o + 1]) * w1)
+            h1 += (pk[_M, i, o + 2] * u0 + pk[_M, i, o + 3] * u1 + (pk[_C0, i, o + 2] + v * pk[_C1, i, o + 2]) * w0
+                   + (pk[_C0, i, o + 3] + v * pk[_C1, i, o + 3]) * w1)
         h[2 * i] = h0
         h[2 * i + 1] = h1
 
@@ -254,7 +253,7 @@ def history_rhs(pk, v, z, zd, zdd, a0, a2, a3, a1, a4, a5, h):  # pragma: no cov
 @njit(**_OPTS)
 def factor_only(pk, v, a, fac):  # pragma: no cover - compiled
     """Factor K_eff(v, a) into ``fac`` (for a matrix that stays constant, as in the fixed-frame FEM)."""
-    n = pk.shape[0]
+    n = pk.shape[1]
     z = np.zeros(2 * n)
     h = np.zeros(2 * n)
     return factor_forward(pk, v, a, z, z, z, z, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, fac, h, h)
@@ -268,13 +267,12 @@ def _back(fac, x):  # pragma: no cover - compiled
     c0 = 0.0
     c1 = 0.0
     for i in range(n - 1, -1, -1):
-        g = fac[i]
-        r0 = x[2 * i] - (g[8] * b0 + g[9] * b1) - (g[12] * c0 + g[13] * c1)
-        r1 = x[2 * i + 1] - (g[10] * b0 + g[11] * b1) - (g[14] * c0 + g[15] * c1)
+        r0 = x[2 * i] - (fac[i, 8] * b0 + fac[i, 9] * b1) - (fac[i, 12] * c0 + fac[i, 13] * c1)
+        r1 = x[2 * i + 1] - (fac[i, 10] * b0 + fac[i, 11] * b1) - (fac[i, 14] * c0 + fac[i, 15] * c1)
         c0 = b0
         c1 = b1
-        b0 = g[4] * r0 + g[5] * r1
-        b1 = g[6] * r0 + g[7] * r1
+        b0 = fac[i, 4] * r0 + fac[i, 5] * r1
+        b1 = fac[i, 6] * r0 + fac[i, 7] * r1
         x[2 * i] = b0
         x[2 * i + 1] = b1
 
@@ -286,9 +284,8 @@ def resolve(fac, f, x):  # pragma: no cover - compiled
     y0 = 0.0
     y1 = 0.0
     for i in range(n):
-        g = fac[i]
-        f0 = f[2 * i] - (g[0] * y0 + g[1] * y1)
-        f1 = f[2 * i + 1] - (g[2] * y0 + g[3] * y1)
+        f0 = f[2 * i] - (fac[i, 0] * y0 + fac[i, 1] * y1)
+        f1 = f[2 * i + 1] - (fac[i, 2] * y0 + fac[i, 3] * y1)
         y0 = f0
         y1 = f1
         x[2 * i] = f0
