@@ -17,7 +17,7 @@ from .results.metrics import (
     max_deceleration,
     sliding_onset,
 )
-from .results.result import Result, to_dataset
+from .results.result import Result, to_fields
 from .scenario import Scenario, _train_positions, domain_length, scenario_to_toml
 from .solver.coupled import ContactLaw, run_coupled
 from .solver.fem import fem_mesh, run_fem_moving_loads
@@ -131,15 +131,15 @@ def run(scenario: Scenario, progress=None) -> Result:
         h.status = Status.HALTED
         h.extra["halt"] = (duration, float(motion_at(table, duration)[0]))
     toml = scenario_to_toml(s)
-    ds = to_dataset(h, wheel_car=wheel_car, wheel_position=wheel_pos, n_cars=1, n_couplers=0, scenario_toml=toml,
-                    version=__version__)
+    fields = to_fields(h, wheel_car=wheel_car, wheel_position=wheel_pos, n_cars=1, n_couplers=0,
+                       scenario_toml=toml, version=__version__)
     if is_train:
-        ds["force_factor"] = (("wheel", "time"), force_factor(h.load_force, static),
-                              {"units": "1", "long_name": "force factor (F - W) / W; -1: contact lost"})
-        ds["train_displacement"] = (("train_dof", "time"), h.extra["train_dofs"],
-                                    {"units": "m", "long_name": "train DOFs (car body, bogie, wheel-set), up"})
-        ds = ds.assign_coords(train_dof=("train_dof", list(train.dof_body)))
-    return Result(dataset=ds, summary=_summary(h, static, s, is_train), status=h.status, scenario_toml=toml)
+        fields.add("force_factor", ("wheel", "time"), force_factor(h.load_force, static), "1",
+                   "force factor (F - W) / W; -1: contact lost")
+        fields.add("train_displacement", ("train_dof", "time"), h.extra["train_dofs"], "m",
+                   "train DOFs (car body, bogie, wheel-set), up")
+        fields.add_coord("train_dof", ("train_dof",), np.array(list(train.dof_body)))
+    return Result(fields=fields, summary=_summary(h, static, s, is_train), status=h.status, scenario_toml=toml)
 
 
 def _wheel_contact(h: History, j: int, static_load: float) -> dict:
@@ -305,16 +305,16 @@ def _run_railcars(s: Scenario, progress=None) -> Result:
     )
     whole = combine_systems(train.systems)
     toml = scenario_to_toml(s)
-    ds = to_dataset(h, wheel_car=whole.wheel_car, wheel_position=whole.wheel_position, n_cars=train.n_cars,
-                    n_couplers=train.n_cars - 1, scenario_toml=toml, version=__version__)
+    fields = to_fields(h, wheel_car=whole.wheel_car, wheel_position=whole.wheel_position, n_cars=train.n_cars,
+                       n_couplers=train.n_cars - 1, scenario_toml=toml, version=__version__)
     static = whole.static_wheel_load
-    ds["force_factor"] = (("wheel", "time"), force_factor(h.load_force, static),
-                          {"units": "1", "long_name": "force factor (F - W) / W; -1: contact lost"})
-    ds["train_displacement"] = (("train_dof", "time"), h.extra["train_dofs"],
-                                {"units": "m or rad", "long_name": "railcar DOFs, bounce up, pitch nose-down"})
-    ds = ds.assign_coords(train_dof=("train_dof", [f"car{c}.{b}" for c in range(train.n_cars) for b in
-                                                  train.systems[0].dof_body]))
-    return Result(dataset=ds, summary=_railcar_summary(h, whole, s), status=h.status, scenario_toml=toml)
+    fields.add("force_factor", ("wheel", "time"), force_factor(h.load_force, static), "1",
+               "force factor (F - W) / W; -1: contact lost")
+    fields.add("train_displacement", ("train_dof", "time"), h.extra["train_dofs"], "m or rad",
+               "railcar DOFs, bounce up, pitch nose-down")
+    fields.add_coord("train_dof", ("train_dof",), np.array([f"car{c}.{b}" for c in range(train.n_cars)
+                                                             for b in train.systems[0].dof_body]))
+    return Result(fields=fields, summary=_railcar_summary(h, whole, s), status=h.status, scenario_toml=toml)
 
 
 def _braking_distance_bound(s: Scenario, train: TrainArrays) -> float:

@@ -101,6 +101,16 @@ def test_contact_ellipse_limits_and_scaling():
     assert (aP * 1e3, bP * 1e3) == pytest.approx((6.571, 4.943), abs=1e-3)
 
 
+@pytest.mark.parametrize("m", [0.0, 1e-9, 0.1, 0.43, 0.5, 0.9, 0.999, 1 - 1e-9])
+def test_elliptic_integrals_equal_scipy(m):
+    from scipy.special import ellipe, ellipk
+
+    from railmem.wheelrail.ellipse import elliptic_ke
+
+    k, e = elliptic_ke(m)
+    assert k == pytest.approx(ellipk(m), rel=1e-14) and e == pytest.approx(ellipe(m), rel=1e-14)
+
+
 def test_kalker_table_is_the_shared_reference():
     if not SHARED.exists():
         pytest.skip("shared/data is not beside this clone")

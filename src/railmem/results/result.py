@@ -1,26 +1,74 @@
-"""The Result of a run: an xarray Dataset of histories with units, and the summary dict (DESIGN.md)."""
+"""The Result of a run: an xarray Dataset of histories with units, and the summary dict (DESIGN.md).
+
+A run fills a :class:`Fields` (plain NumPy arrays with their dimensions and attributes); ``Result.dataset``
+turns it into an ``xarray.Dataset`` on first use, and :func:`railmem.results.io.write_result` writes it to
+NetCDF through netCDF4 directly. So ``railmem run`` never imports xarray (and, through it, pandas, dask and
+distributed: about a second of start-up); a notebook that looks at ``result.dataset`` pays that once.
+"""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
-import xarray as xr
 
 from ..solver.history import History, Status
 
-__all__ = ["Result", "to_dataset"]
+__all__ = ["Result", "Fields", "to_fields", "to_dataset"]
+
+
+@dataclass(eq=False)
+class Fields:
+    """The content of a result dataset: ``variables`` and ``coords`` map a name to (dims, data, attrs); the
+    dimension coordinates are the coords whose dims are their own name; ``attrs`` are the global attributes."""
+
+    variables: dict[str, tuple[tuple[str, ...], np.ndarray, dict[str, str]]]
+    coords: dict[str, tuple[tuple[str, ...], np.ndarray, dict[str, str]]]
+    attrs: dict[str, str]
+
+    def add(self, name: str, dims: tuple[str, ...], data, units: str, long_name: str) -> None:
+        """Add (or replace) a data variable."""
+        self.variables[name] = (tuple(dims), np.asarray(data), {"units": units, "long_name": long_name})
+
+    def add_coord(self, name: str, dims: tuple[str, ...], data, attrs: dict[str, str] | None = None) -> None:
+        self.coords[name] = (tuple(dims), np.asarray(data), dict(attrs or {}))
+
+    def sizes(self) -> dict[str, int]:
+        """Each dimension's length, in the order the dimensions first appear (data variables, then coords)."""
+        out: dict[str, int] = {}
+        for dims, data, _ in [*self.variables.values(), *self.coords.values()]:
+            for d, n in zip(dims, data.shape, strict=True):
+                if out.setdefault(d, n) != n:
+                    raise ValueError(f"dimension {d!r} has lengths {out[d]} and {n}")
+        return out
+
+    def to_xarray(self):
+        import xarray as xr
+
+        ds = xr.Dataset({k: xr.Variable(d, a, attrs=dict(at)) for k, (d, a, at) in self.variables.items()},
+                        coords={k: xr.Variable(d, a, attrs=dict(at)) for k, (d, a, at) in self.coords.items()})
+        ds.attrs.update(self.attrs)
+        return ds
 
 
 @dataclass(eq=False)
 class Result:
-    """What ``railmem.run`` returns: ``dataset`` (histories), ``summary`` (metrics), ``status``."""
+    """What ``railmem.run`` returns: ``dataset`` (histories, an ``xarray.Dataset`` built on first use),
+    ``summary`` (metrics), ``status``; ``fields`` holds the same arrays without xarray."""
 
-    dataset: xr.Dataset
+    fields: Fields
     summary: dict[str, Any]
     status: Status
     scenario_toml: str
+    _dataset: Any = field(default=None, repr=False)
+
+    @property
+    def dataset(self):
+        """The histories as an ``xarray.Dataset`` (dimensions time, car, wheel, coupler, snapshot, r, ...)."""
+        if self._dataset is None:
+            self._dataset = self.fields.to_xarray()
+        return self._dataset
 
     @property
     def plot(self):
@@ -37,12 +85,12 @@ class Result:
 
 
 def _var(dims, data, units, long_name):
-    return xr.Variable(dims, np.asarray(data), attrs={"units": units, "long_name": long_name})
+    return (tuple(dims), np.asarray(data), {"units": units, "long_name": long_name})
 
 
-def to_dataset(h: History, *, wheel_car: np.ndarray, wheel_position: np.ndarray, n_cars: int,
-               n_couplers: int, scenario_toml: str, version: str) -> xr.Dataset:
-    """Histories → Dataset with dimensions time, car, wheel, coupler, snapshot, r; every variable has units."""
+def to_fields(h: History, *, wheel_car: np.ndarray, wheel_position: np.ndarray, n_cars: int,
+              n_couplers: int, scenario_toml: str, version: str) -> Fields:
+    """Histories → Fields with dimensions time, car, wheel, coupler, snapshot, r; every variable has units."""
     n_t = h.time.size
     n_w = h.rail_at_load.shape[0]
     extra = h.extra
@@ -72,7 +120,10 @@ def to_dataset(h: History, *, wheel_car: np.ndarray, wheel_position: np.ndarray,
         "snapshot": _var(("snapshot",), h.snapshot_times, "s", "snapshot time after t = 0"),
         "r": _var(("r",), h.r, "m", "moving coordinate, positive ahead, origin at the leading car or load"),
     }
-    ds = xr.Dataset(data, coords=coords)
-    ds.attrs.update({"scenario": scenario_toml, "railmem_version": version, "status": h.status.value,
-                     "method": h.method})
-    return ds
+    return Fields(data, coords, {"scenario": scenario_toml, "railmem_version": version,
+                                 "status": h.status.value, "method": h.method})
+
+
+def to_dataset(h: History, **kw):
+    """:func:`to_fields` as an ``xarray.Dataset``."""
+    return to_fields(h, **kw).to_xarray()

@@ -36,7 +36,7 @@ from pathlib import Path
 from typing import Any
 
 from .._validate import ScenarioError
-from ..results.io import atomic_write_dataset, atomic_write_text, summary_json
+from ..results.io import atomic_write_fields, atomic_write_text, summary_json
 from ..scenario import Scenario, _parse_value, load_scenario, scenario_to_toml
 
 __all__ = ["Case", "SweepSummary", "parse_vary", "build_cases", "case_id", "is_complete", "run_sweep",
@@ -249,7 +249,7 @@ def _run_case(scenario: Scenario, toml_text: str, folder: str) -> dict[str, Any]
         path.mkdir(parents=True, exist_ok=True)
         atomic_write_text(path / "scenario.toml", toml_text)
         result = run(scenario)
-        atomic_write_dataset(path / "result.nc", result.dataset)
+        atomic_write_fields(path / "result.nc", result.fields)
         _fsync(path / "result.nc")  # on disk before summary.json says the case is complete
         _fsync(path)
         atomic_write_text(path / "summary.json", summary_json(result.summary))

@@ -15,10 +15,41 @@ from __future__ import annotations
 
 import math
 
-from scipy.optimize import brentq
-from scipy.special import ellipe, ellipk
+__all__ = ["contact_ellipse", "elliptic_ke"]
 
-__all__ = ["contact_ellipse"]
+
+def elliptic_ke(m: float) -> tuple[float, float]:
+    """Complete elliptic integrals K(m), E(m) of parameter m = e^2 in [0, 1), by the arithmetic-geometric mean
+    (Abramowitz & Stegun 17.6): K = pi / (2 AGM(1, sqrt(1 - m))), E = K (1 - sum 2^(n-1) c_n^2), c_0^2 = m.
+    Converges quadratically: five to seven iterations reach double precision. (Kept here so that a run does
+    not import scipy, whose import costs a third of a second.)"""
+    if not 0.0 <= m < 1.0:
+        raise ValueError(f"elliptic parameter m must be in [0, 1), got {m}")
+    a, b = 1.0, math.sqrt(1.0 - m)
+    total = 0.5 * m  # n = 0 term: 2^-1 c_0^2
+    weight = 0.5
+    for _ in range(40):
+        c = 0.5 * (a - b)
+        a, b = 0.5 * (a + b), math.sqrt(a * b)
+        weight *= 2.0
+        total += weight * c * c
+        if abs(c) <= 1e-17 * a:
+            break
+    k = math.pi / (2.0 * a)
+    return k, k * (1.0 - total)
+
+
+def _bisect(f, lo: float, hi: float, tol: float) -> float:
+    """A root of f in [lo, hi], f(lo) < 0 < f(hi), by bisection to the absolute tolerance ``tol``."""
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        if f(mid) < 0.0:
+            lo = mid
+        else:
+            hi = mid
+        if hi - lo <= tol:
+            break
+    return 0.5 * (lo + hi)
 
 
 def contact_ellipse(P: float, R_w: float, R_r: float, E: float, nu: float) -> tuple[float, float]:
@@ -30,12 +61,12 @@ def contact_ellipse(P: float, R_w: float, R_r: float, E: float, nu: float) -> tu
         return a, a
     small, big = min(A, B), max(A, B)
 
-    def ratio(e2: float) -> float:  # B/A for eccentricity e^2 = m, minus the target
-        k, ee = ellipk(e2), ellipe(e2)
+    def ratio(e2: float) -> float:  # B/A for eccentricity e^2 = m, minus the target (increasing in e2)
+        k, ee = elliptic_ke(e2)
         return ((ee / (1.0 - e2)) - k) / (k - ee) - big / small
 
-    e2 = brentq(ratio, 1e-12, 1.0 - 1e-12, xtol=1e-15, rtol=1e-14)
-    k, ee = ellipk(e2), ellipe(e2)
+    e2 = _bisect(ratio, 1e-12, 1.0 - 1e-12, 1e-15)
+    k, ee = elliptic_ke(e2)
     a_long = (3.0 * P * (k - ee) / (2.0 * math.pi * Es * small * e2)) ** (1.0 / 3.0)
     b_short = a_long * math.sqrt(1.0 - e2)
     # the long axis lies along the smaller curvature
