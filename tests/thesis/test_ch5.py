@@ -19,24 +19,15 @@ Every compared cell goes to ``.pytest_cache/d/thesis/ch5_agreement.md`` (printed
 
 from __future__ import annotations
 
-import csv
-from pathlib import Path
-
 import numpy as np
 import pytest
 
+from railmem.report.thesis_data import table_rows as read_table
 from railmem.studies import ch5
 
-DATA = Path(__file__).parent / "data"
 WORKERS = 2
 SUBSET_KNM = (10.0, 11.0, 13.5, 20.0)
 REPORT: list[str] = []
-
-
-def read_table(name: str) -> list[dict[str, str]]:
-    """Rows of a transcribed table (the first line is the '#' comment naming it)."""
-    with open(DATA / f"{name}.csv", encoding="utf-8") as f:
-        return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 
 def _cell(x: str) -> float:

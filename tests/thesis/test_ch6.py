@@ -9,24 +9,15 @@ report (``.pytest_cache/d/thesis/ch6_agreement.md``, also printed with ``pytest 
 
 from __future__ import annotations
 
-import csv
-from pathlib import Path
-
 import numpy as np
 import pytest
 
+from railmem.report.thesis_data import table_rows as read_table
 from railmem.studies import ch6
 from railmem.train.couplers import Coupler
 
-DATA = Path(__file__).parent / "data"
 WORKERS = 2
 REPORT: list[str] = []
-
-
-def read_table(name: str) -> list[dict[str, str]]:
-    """Rows of a transcribed table (the first line is the '#' comment naming it)."""
-    with open(DATA / f"{name}.csv", encoding="utf-8") as f:
-        return list(csv.DictReader(line for line in f if not line.startswith("#")))
 
 
 def printed(quantity: str) -> float:

@@ -391,3 +391,24 @@ def test_ch5_ch6_pages_from_fabricated_data(tmp_path):
                           if isinstance(v, list) else v) for k, v in t.items()}
     t53 = rep5.table5_3(d5)
     assert t53.failed == 0 and t53.rows[0].railmem == "not run" and t53.rows[0].ok is None
+
+
+def test_thesis_tables_are_package_data(monkeypatch):
+    """The report's printed tables live inside the package (hatch puts every file under src/railmem in the
+    wheel), so an installed railmem can compare; RAILMEM_THESIS_DATA still overrides the folder."""
+    from pathlib import Path
+
+    import railmem
+    from railmem.report import thesis_data
+
+    monkeypatch.delenv(thesis_data.ENV, raising=False)
+    folder = thesis_data.data_dir()
+    assert Path(railmem.__file__).parent in folder.parents
+    names = {p.stem for p in folder.glob("*.csv")}
+    assert {"table4_3", "table4_4", "table5_3", "table6_1", "ch5_torques", "ch6_printed"} <= names
+    for name in names:
+        t = thesis_data.read_table(name)
+        assert t.rows and t.source  # a header comment naming the table, and rows
+    monkeypatch.setenv(thesis_data.ENV, "/nonexistent")
+    with pytest.raises(thesis_data.ThesisDataMissing, match="RAILMEM_THESIS_DATA"):
+        thesis_data.read_table("table4_3")

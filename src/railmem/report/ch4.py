@@ -1,6 +1,6 @@
 """Report of chapter 4 (:mod:`railmem.studies.ch4`): Figs. 4.5-4.12 and Tables 4.3-4.8.
 
-Printed tables are read from the transcriptions in ``tests/thesis/data`` (:mod:`railmem.report.thesis_data`);
+Printed tables are read from the transcriptions in ``src/railmem/report/data`` (:mod:`railmem.report.thesis_data`);
 values printed in the text (the wheel-set frequency) and statements of the text that the tests check are in
 a table of their own.
 """

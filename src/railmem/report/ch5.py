@@ -1,6 +1,6 @@
 """Report of chapter 5 (:mod:`railmem.studies.ch5`): Figs. 5.3, 5.4, 5.6-5.11, Table 5.3 and the torques.
 
-Printed values are read from the transcriptions in ``tests/thesis/data`` (``table5_3.csv``, ``ch5_torques.csv``,
+Printed values are read from the transcriptions in ``src/railmem/report/data`` (``table5_3.csv``, ``ch5_torques.csv``,
 ``ch5_text.csv``; :mod:`railmem.report.thesis_data`). The thesis prints no points for its figures; the figures
 plot railmem's data as the thesis's figures do, and docs/thesis-ch5.md compares them with the text.
 """

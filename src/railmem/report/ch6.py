@@ -1,6 +1,6 @@
 """Report of chapter 6 (:mod:`railmem.studies.ch6`): Figs. 6.5-6.15, Tables 6.1-6.3 and the text's claims.
 
-Printed values are read from the transcriptions in ``tests/thesis/data`` (``table6_1.csv``, ``table6_2.csv``,
+Printed values are read from the transcriptions in ``src/railmem/report/data`` (``table6_1.csv``, ``table6_2.csv``,
 ``table6_3.csv``, ``ch6_printed.csv``; :mod:`railmem.report.thesis_data`). Tables 6.1 and 6.3 are inputs
 (checked exactly); the thesis's figures print no points, so the text's statements about them are checked by
 the criteria shown.

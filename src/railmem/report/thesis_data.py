@@ -1,8 +1,8 @@
-"""The thesis's printed tables, as transcribed in ``tests/thesis/data/*.csv`` (STYLE.md section 5).
+"""The thesis's printed tables, as transcribed in ``railmem/report/data/*.csv`` (STYLE.md section 5).
 
 Each file starts with a ``#`` comment naming the table, its page and its printed precision, then a CSV header.
-The folder is found through the environment variable ``RAILMEM_THESIS_DATA`` or, by default, in the source
-tree next to the package (``<repo>/tests/thesis/data``, present in a checkout or an editable install).
+The files are package data (they ship in the wheel, so an installed ``railmem reproduce`` can compare);
+the environment variable ``RAILMEM_THESIS_DATA`` points the report at another folder of transcriptions.
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ import os
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["ThesisTable", "ThesisDataMissing", "data_dir", "read_table"]
+__all__ = ["ThesisTable", "ThesisDataMissing", "data_dir", "read_table", "table_rows"]
 
 ENV = "RAILMEM_THESIS_DATA"
 
@@ -35,7 +35,7 @@ def data_dir() -> Path:
     env = os.environ.get(ENV)
     if env:
         return Path(env)
-    return Path(__file__).resolve().parents[3] / "tests" / "thesis" / "data"
+    return Path(__file__).resolve().parent / "data"
 
 
 def read_table(name: str) -> ThesisTable:
@@ -49,3 +49,8 @@ def read_table(name: str) -> ThesisTable:
     comments = [ln.lstrip("#").strip() for ln in lines if ln.startswith("#")]
     rows = tuple(csv.DictReader(ln for ln in lines if ln.strip() and not ln.startswith("#")))
     return ThesisTable(name=name, source=" ".join(comments), rows=rows)
+
+
+def table_rows(name: str) -> list[dict[str, str]]:
+    """The rows of the table ``name`` as a list of dicts of strings."""
+    return list(read_table(name).rows)
