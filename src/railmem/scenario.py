@@ -138,7 +138,9 @@ class SolverSpec:
     ----------
     method : str        "mem", "mem_piecewise" (Koh et al. 2003: no s'' terms) or "fem" (fixed frame).
     scheme : str        train-track coupling: "implicit" (Newton on the contact forces, any dt; default) or
-                        "explicit" (fixed point, the thesis's scheme: needs dt <= about 1e-4 s for a railcar).
+                        "explicit" (fixed point, the thesis's scheme: converges only for small dt, about
+                        3.3e-4 s at the default tolerance; a larger step is refused before the run starts,
+                        docs/theory/coupling.md).
     time_step : float   dt [s], in [1e-6, 1e-2] (2e-4).
     end : str or float  "halt" (run until the speed is below ``stop_speed``) or a duration [s].
     stop_speed : float  [m/s], > 0 (0.1).

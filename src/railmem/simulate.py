@@ -22,16 +22,18 @@ from .scenario import Scenario, _train_positions, domain_length, scenario_to_tom
 from .solver.coupled import ContactLaw, run_coupled
 from .solver.fem import fem_mesh, run_fem_moving_loads
 from .solver.history import History, Status
-from .solver.mem import TimeGrid, run_mem_moving_loads
+from .solver.mem import TimeGrid, end_constraints, run_mem_moving_loads
 from .solver.newmark import Newmark
 from .solver.railcar import TrainArrays, combine_systems, run_railcars
+from .solver.stability import ExplicitCoupling, explicit_contraction, largest_time_step, required_contraction
 from .track.mesh import Mesh, graded_mesh, uniform_mesh
+from .track.parts import assemble_parts, constrain
 from .train.moving_load import MovingLoad
 from .train.railcar import Railcar
 from .wheelrail.ellipse import contact_ellipse
 from .wheelrail.kalker import c11
 
-__all__ = ["run", "modes", "moving_mesh", "Layout"]
+__all__ = ["run", "preflight", "modes", "moving_mesh", "Layout", "explicit_coupling", "check_explicit_time_step"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -90,6 +92,7 @@ def run(scenario: Scenario, progress=None) -> Result:
     s = scenario
     cars = s.train.cars
     car = cars[0]
+    preflight(s)
     if isinstance(car, Railcar):
         return _run_railcars(s, progress)
     table, duration = _profile(s)
@@ -140,6 +143,85 @@ def run(scenario: Scenario, progress=None) -> Result:
                    "train DOFs (car body, bogie, wheel-set), up")
         fields.add_coord("train_dof", ("train_dof",), np.array(list(train.dof_body)))
     return Result(fields=fields, summary=_summary(h, static, s, is_train), status=h.status, scenario_toml=toml)
+
+
+def preflight(s: Scenario) -> None:
+    """The input checks that need the lowered model (mesh, track and train matrices), made by :func:`run`
+    before anything is computed (and by ``railmem sweep`` for every case before any runs): a time step the
+    explicit contact scheme cannot resolve. Raises ScenarioError."""
+    if s.solver.scheme == "explicit" and not isinstance(s.train.cars[0], MovingLoad):
+        check_explicit_time_step(s)
+
+
+#: the explicit scheme is checked with the contact stiffness at this multiple of the static wheel load: the
+#: stiffness rises with the load (Hertz: as F^(1/3), 2^(1/3) = 1.26 at twice the static load), and the
+#: dynamic loads of the thesis's in-contact cases stay below it (DAF about 1.5)
+EXPLICIT_LOAD_FACTOR = 2.0
+
+
+def explicit_coupling(s: Scenario) -> ExplicitCoupling:
+    """What the explicit contact iteration's contraction depends on, for a scenario with wheels on the rail:
+    the rail's parts on the run's mesh (a fixed mesh: a uniform one of the same element size over the moving
+    domain, the wheels at four points across an element), the frame's speeds, the cars' vertical systems and
+    the contact stiffness at EXPLICIT_LOAD_FACTOR times each static wheel load."""
+    cars = s.train.cars
+    if isinstance(cars[0], Railcar):
+        systems = train_arrays(s).systems
+    else:
+        systems = (cars[0].system(r=0.0),)
+    positions = np.concatenate([sy.wheel_r for sy in systems])
+    fem = s.solver.method == "fem"
+    if fem:  # the receptance over one step reaches a fraction of a metre: the local mesh gives it exactly
+        lay = layout(s)
+        mesh = uniform_mesh(lay.back, lay.front, s.mesh.fine_size)
+        h = float(mesh.lengths[0])
+        e, _ = mesh.locate(positions)
+        positions = np.array([mesh.x[e] + f * h for f in (0.0, 0.25, 0.5, 0.75)])
+        speeds: tuple[tuple[float, float], ...] = ((0.0, 0.0),)
+    else:
+        mesh = moving_mesh(s)
+        positions = positions[None, :]
+        v0 = s.motion.initial_speed
+        if s.motion.kind == "profile":  # every speed the profile passes through, with its acceleration
+            table, _ = _profile(s)
+            speeds = tuple((float(v), float(a)) for v, a in table[:, 2:4]) + ((0.0, 0.0),)
+        else:  # braking: s'' is not known before the run; its term (m s'' NN1) is ~1e-7 of a0 M here
+            speeds = ((v0, 0.0), (0.0, 0.0))
+    parts = constrain(assemble_parts(mesh, s.track.constants()), end_constraints(mesh, s.mesh.end_condition))
+    law = ContactLaw(s.contact.law, s.contact.K_H, s.contact.K_L)
+    W = np.concatenate([sy.static_wheel_load for sy in systems])
+    Kc = law.constants(W)
+    kc = law.stiffness(Kc, law.indentation(Kc, EXPLICIT_LOAD_FACTOR * W))
+    return ExplicitCoupling(parts=parts, mesh=mesh, positions=positions, speeds=speeds,
+                            piecewise=s.solver.method == "mem_piecewise", systems=systems, kc=kc)
+
+
+def check_explicit_time_step(s: Scenario) -> None:
+    """Refuse (ScenarioError on ``solver.time_step``) a time step at which the explicit contact iteration
+    cannot converge: its contraction factor rho (contact stiffness at EXPLICIT_LOAD_FACTOR times the static
+    wheel load) must not exceed
+    :func:`~railmem.solver.stability.required_contraction` (docs/theory/coupling.md)."""
+    sv = s.solver
+    dt = sv.time_step
+    c = explicit_coupling(s)
+    nm = Newmark(beta=sv.beta, gamma=sv.gamma)
+    limit = required_contraction(sv.contact_tolerance, sv.max_iterations)
+    rho = explicit_contraction(c, nm, dt)
+    if rho <= limit:
+        return
+    dt_max, rho_max = largest_time_step(c, nm, limit, dt)
+    allowed = (f"allowed solver.time_step <= {dt_max:.2g} s (rho = {_rho(rho_max)} there)"
+               if dt_max >= 1.0e-6 and rho_max <= limit else "no time step >= 1e-6 s is allowed")
+    detail = (f"= {dt:g} s is too large for solver.scheme = 'explicit': its contact iteration multiplies the error "
+              f"by rho = {_rho(rho)} per iteration (contact stiffness at {EXPLICIT_LOAD_FACTOR:g} x the static wheel "
+              f"load), and reaching solver.contact_tolerance = {sv.contact_tolerance:g} within "
+              f"solver.max_iterations = {sv.max_iterations} needs rho <= {limit:.3g}: {allowed}, "
+              "or use solver.scheme = 'implicit' (any time step)")
+    raise ScenarioError(f"solver.time_step {detail}", key="solver.time_step", detail=detail)
+
+
+def _rho(r: float) -> str:
+    return f"{r:.3f}" if 0.01 <= r < 10.0 else f"{r:.3g}"
 
 
 def _wheel_contact(h: History, j: int, static_load: float) -> dict:

@@ -113,10 +113,10 @@ def test_incomplete_case_is_run_again_and_its_leftovers_removed(grid, scheduler,
 
 
 def test_failing_case_is_recorded_and_the_sweep_goes_on(tmp_path, scheduler, capsys):
-    # the explicit scheme at dt = 5 ms cannot converge its contact iteration (status diverged); one implicit
-    # case's folder is blocked by a file, so its worker fails to write it (status error)
+    # one Newton iteration per step cannot converge the contact forces (status diverged); one case's folder
+    # with 200 is blocked by a file, so its worker fails to write it (status error)
     sets = ["solver.time_step=5e-3", "solver.end=0.2", "solver.settle_time=0", "output.snapshot_times=[]"]
-    vary = ["solver.scheme=implicit,explicit", "output.every=1,2"]
+    vary = ["solver.max_iterations=200,1", "output.every=1,2"]
     out = tmp_path / "sweep"
     out.mkdir()
     blocked = build_cases(FIG45, parse_vary(vary), sets)[0]
@@ -129,7 +129,7 @@ def test_failing_case_is_recorded_and_the_sweep_goes_on(tmp_path, scheduler, cap
     rows = _rows(out)
     assert [r["status"] for r in rows] == ["error", "ok", "diverged", "diverged"]
     assert rows[0]["message"] and rows[0]["steps"] == ""
-    assert rows[2]["run_status"] == "diverged" and "explicit" in rows[2]["stop_reason"]
+    assert rows[2]["run_status"] == "diverged" and "did not converge within 1 iterations" in rows[2]["stop_reason"]
     # the next sweep runs the failed case again (diverged cases are complete: skipped)
     (out / blocked.id).unlink()
     again = run_sweep(FIG45, vary, out, cluster=scheduler, sets=sets)
@@ -203,6 +203,17 @@ def test_bad_vary_exit_code_2_one_line_before_anything_runs(tmp_path, capsys, va
     assert rc == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("railmem: ") and named in err[0], err
+    assert not out.exists() or not any(p.is_dir() for p in out.iterdir())
+
+
+def test_a_step_the_explicit_scheme_cannot_resolve_is_refused_before_anything_runs(tmp_path, capsys):
+    out = tmp_path / "sweep"
+    rc = main(["sweep", FIG45, "--out", str(out), "--vary", "solver.scheme=implicit,explicit",
+               "--set", "solver.time_step=5e-3", "--set", "solver.end=0.2"])
+    assert rc == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1, err
+    assert err[0].startswith("railmem: --vary solver.scheme=explicit: solver.time_step = 0.005 s is too large"), err
     assert not out.exists() or not any(p.is_dir() for p in out.iterdir())
 
 

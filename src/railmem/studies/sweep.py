@@ -153,8 +153,11 @@ def build_cases(source: str | Path | dict | None, vary: Sequence[tuple[str, Sequ
     ------
     ScenarioError
         Before anything runs: a bad base scenario, or a bad key or value (the message names the --vary
-        assignment), or two combinations that give the same scenario.
+        assignment) or a case refused by :func:`railmem.simulate.preflight` (e.g. a time step the explicit
+        contact scheme cannot resolve), or two combinations that give the same scenario.
     """
+    from ..simulate import preflight
+
     load_scenario(source, list(sets))  # the base alone first, so that its errors read as they do for `run`
     keys = [k for k, _ in vary]
     cases: list[Case] = []
@@ -163,6 +166,7 @@ def build_cases(source: str | Path | dict | None, vary: Sequence[tuple[str, Sequ
         assignment = [f"{k}={v}" for k, v in zip(keys, combo, strict=True)]
         try:
             s = load_scenario(source, [*sets, *assignment])
+            preflight(s)
         except ScenarioError as e:
             raise ScenarioError(f"--vary {', '.join(assignment)}: {e}", key=e.key, detail=e.detail) from None
         case = Case(values=tuple((k, _parse_value(v)) for k, v in zip(keys, combo, strict=True)), scenario=s,
