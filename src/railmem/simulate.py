@@ -83,8 +83,8 @@ def _profile(s: Scenario) -> tuple[np.ndarray, float]:
 def run(scenario: Scenario, progress=None) -> Result:
     """Run one scenario and return its Result (histories, metrics, status).
 
-    ``progress``: optional callable ``progress(t [s], speed [m/s])`` called now and then during long runs.
-    """
+    ``progress``: optional callable ``progress(t [s], speed [m/s])`` called after every chunk of simulated
+    time the compiled loop runs (0.5 s for moving loads and the 3-DOF train, 5 s for railcars)."""
     from . import __version__
 
     s = scenario
@@ -107,11 +107,11 @@ def run(scenario: Scenario, progress=None) -> Result:
         forces, offsets = np.array(car.forces), np.array(car.positions)
         if fem:
             h = run_fem_moving_loads(tc, fm, forces=forces, offsets=offsets, table=table, grid=grid, r_out=mesh.x,
-                                     newmark=nm, end_condition=s.mesh.end_condition)
+                                     newmark=nm, end_condition=s.mesh.end_condition, progress=progress)
         else:
             h = run_mem_moving_loads(tc, mesh, forces=forces, offsets=offsets, table=table, grid=grid, newmark=nm,
                                      piecewise=s.solver.method == "mem_piecewise",
-                                     end_condition=s.mesh.end_condition)
+                                     end_condition=s.mesh.end_condition, progress=progress)
         static = forces
         wheel_car, wheel_pos = np.zeros(forces.size, dtype=int), np.arange(1, forces.size + 1)
         is_train = False
@@ -123,7 +123,7 @@ def run(scenario: Scenario, progress=None) -> Result:
                         irregularity_ramp=min(s.solver.irregularity_ramp, 0.5 * s.solver.settle_time),
                         scheme=s.solver.scheme, tol=s.solver.contact_tolerance, max_iter=s.solver.max_iterations,
                         newmark=nm, method=s.solver.method, end_condition=s.mesh.end_condition,
-                        r_out=mesh.x if fem else None)
+                        r_out=mesh.x if fem else None, progress=progress)
         static = train.static_wheel_load
         wheel_car, wheel_pos = train.wheel_car, train.wheel_position
         is_train = True

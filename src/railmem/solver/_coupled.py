@@ -27,7 +27,7 @@ from ..wheelrail._laws import ramp as _ramp
 from ._kernels import hermite_n
 from ._track import N_FAC, _back, factor_forward, factor_only, history_rhs, newmark_constants, newmark_update, resolve
 
-__all__ = ["coupled_vertical", "contact_stats", "STATUS_NOT_CONVERGED"]
+__all__ = ["coupled_vertical", "contact_stats", "force_scale", "STATUS_NOT_CONVERGED"]
 
 STATUS_NOT_CONVERGED = 3
 _OPTS = dict(cache=True, fastmath={"contract", "arcp", "reassoc", "nsz"}, nogil=True)
@@ -92,18 +92,22 @@ def coupled_vertical(
     pk, fixed_frame, mesh_x, beta, gamma, dt,
     Kinv, Mt, Ct, gt, wheel_dof, wheel_r, law, Kc, irr_a, irr_l, irr_ramp,
     scheme, tol, max_iter,
-    table, t0, n_steps, rec_start, every, snap_steps,
+    table, t0, n_steps, rec_start, every, snap_steps, fref,
     z, zd, zdd, u, ud, udd, F,
-    out_t, out_s, out_v, out_a, out_F, out_yr, out_u, snaps, snap_s, info, fstat,
+    out_t, out_s, out_v, out_a, out_F, out_yr, out_u, snaps, snap_s, info, fstat, state,
 ):  # pragma: no cover - compiled
     """Train + rail time loop with prescribed motion ``table``; returns (n_records, last step, status).
 
     pk: packed rail parts; fixed_frame: False = MEM (mesh moves with s), True = FEM (mesh fixed, wheels
     at x = s + r). Kinv: inverse of the train's effective Newmark matrix; Mt (diagonal), Ct: train mass
     and damping; gt: gravity forces; wheel_dof: train DOF of each wheel; wheel_r: wheel positions in the
-    moving frame [m]; law/Kc: contact law and constant per wheel; irr_a/irr_l: irregularity [m].
-    info receives (total contact iterations, largest per step); fstat (n_w, 3) the contact forces' maximum,
-    minimum and the number of steps without contact, over every step from ``rec_start`` on.
+    moving frame [m]; law/Kc: contact law and constant per wheel; irr_a/irr_l: irregularity [m]; fref [N]:
+    the scale of the contact iteration's tolerance (the largest initial contact force, :func:`force_scale`).
+    info accumulates (total contact iterations, largest per step); fstat (n_w, 3) the contact forces'
+    maximum, minimum and the number of steps without contact, over every step from ``rec_start`` on.
+    Like the moving-load kernels (_kernels.py) it runs from step ``state[0]`` up to step ``n_steps`` and
+    can be called again to go on: the contact forces F (the next step's first iterate) carry over with the
+    Newmark states of rail and train, and state = (step, records, snapshots, status) is updated in place.
     """
     n = pk.shape[1]
     ndof = 2 * n
@@ -127,46 +131,46 @@ def coupled_vertical(
     wt = np.zeros(nt)
     u0 = np.zeros(nt)
     unew = np.zeros(nt)
-    fref = 0.0
-    for j in range(nw):
-        fref = max(fref, abs(F[j]))
-    if fref == 0.0:
-        fref = 1.0
+    step = state[0]
+    n_rec = state[1]
+    i_snap = state[2]
+    status = state[3]
+    total_it = info[0]
+    worst_it = info[1]
     if fixed_frame:
         if not factor_only(pk, 0.0, 0.0, fac):
-            return 0, 0, 2
-    n_rec = 0
-    i_snap = 0
-    status = 0
-    step = 0
-    total_it = 0
-    worst_it = 0
-    s, v, a = motion_at(table, t0)
+            state[3] = 2
+            return n_rec, step, 2
+    recorded = step > 0  # the first step of a later chunk was the last one of the chunk before
+    s, v, a = motion_at(table, t0 + step * dt if step > 0 else t0)
     while True:
         t = t0 + step * dt
-        if step >= rec_start and (step - rec_start) % every == 0 and n_rec < out_t.size:
-            out_t[n_rec] = t
-            out_s[n_rec] = s
-            out_v[n_rec] = v
-            out_a[n_rec] = a
-            for j in range(nw):
-                xw = (s if fixed_frame else 0.0) + wheel_r[j]
-                e = _locate(mesh_x, xw)
-                L = mesh_x[e + 1] - mesh_x[e]
-                hermite_n((xw - mesh_x[e]) / L, L, Nw[j])
-                y = 0.0
-                for q in range(4):
-                    y += Nw[j, q] * z[2 * e + q]
-                out_F[j, n_rec] = F[j]
-                out_yr[j, n_rec] = y
-            for i in range(nt):
-                out_u[i, n_rec] = u[i]
-            n_rec += 1
-        while i_snap < snap_steps.size and snap_steps[i_snap] == step:
-            snaps[i_snap, :] = z
-            snap_s[i_snap] = s
-            i_snap += 1
-        if step == n_steps or status != 0:
+        if recorded:
+            recorded = False
+        else:
+            if step >= rec_start and (step - rec_start) % every == 0 and n_rec < out_t.size:
+                out_t[n_rec] = t
+                out_s[n_rec] = s
+                out_v[n_rec] = v
+                out_a[n_rec] = a
+                for j in range(nw):
+                    xw = (s if fixed_frame else 0.0) + wheel_r[j]
+                    e = _locate(mesh_x, xw)
+                    L = mesh_x[e + 1] - mesh_x[e]
+                    hermite_n((xw - mesh_x[e]) / L, L, Nw[j])
+                    y = 0.0
+                    for q in range(4):
+                        y += Nw[j, q] * z[2 * e + q]
+                    out_F[j, n_rec] = F[j]
+                    out_yr[j, n_rec] = y
+                for i in range(nt):
+                    out_u[i, n_rec] = u[i]
+                n_rec += 1
+            while i_snap < snap_steps.size and snap_steps[i_snap] == step:
+                snaps[i_snap, :] = z
+                snap_s[i_snap] = s
+                i_snap += 1
+        if step >= n_steps or status != 0:
             break
         step += 1
         s, v, a = motion_at(table, t0 + step * dt)
@@ -315,4 +319,14 @@ def coupled_vertical(
             contact_stats(F, fstat)
     info[0] = total_it
     info[1] = worst_it
+    state[0] = step
+    state[1] = n_rec
+    state[2] = i_snap
+    state[3] = status
     return n_rec, step, status
+
+
+def force_scale(F: np.ndarray) -> float:
+    """The contact iteration's force scale [N]: the largest initial contact force (1 N if none)."""
+    fref = float(np.max(np.abs(F))) if F.size else 0.0
+    return fref if fref > 0.0 else 1.0

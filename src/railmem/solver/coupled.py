@@ -13,10 +13,20 @@ from ..track.parts import Parts, assemble_parts, constrain
 from ..train.bodies import VerticalSystem
 from ..wheelrail._laws import HERTZ, LINEAR_HERTZ
 from ._banded import factor_solve, new_factors
-from ._coupled import coupled_vertical
+from ._coupled import coupled_vertical, force_scale
 from ._track import pack_parts
 from .history import History, Status
-from .mem import _WARM, TimeGrid, end_constraints, initial_acceleration, load_vector, sample, stack_parts
+from .mem import (
+    _WARM,
+    CHUNK,
+    TimeGrid,
+    end_constraints,
+    initial_acceleration,
+    load_vector,
+    run_chunks,
+    sample,
+    stack_parts,
+)
 from .newmark import Newmark
 
 __all__ = ["ContactLaw", "static_equilibrium", "run_coupled"]
@@ -127,12 +137,15 @@ def run_coupled(
     method: str = "mem",
     end_condition: str = "clamped",
     r_out: np.ndarray | None = None,
+    chunk: float = CHUNK,
+    progress=None,
 ) -> History:
     """A train on the rail, coupled through the contact law, with the motion prescribed by ``table``.
 
     ``method``: "mem" (moving mesh), "mem_piecewise" (no s'' terms), or "fem" (``mesh`` fixed; wheels at
     x = s + r). Starts from the static equilibrium at the initial speed on a smooth rail; the irregularity
-    (amplitude [m], wavelength [m]) is felt from the first step.
+    (amplitude [m], wavelength [m]) is felt from the first step. Runs the compiled loop in chunks of
+    ``chunk`` s, calling ``progress(t, speed)`` after each.
     """
     if ("coupled", method) not in _WARM:  # compile (or load from cache) outside the measured time
         _WARM.add(("coupled", method))
@@ -172,17 +185,21 @@ def run_coupled(
     snap_s = np.zeros(snap_steps.size)
     info = np.zeros(2, dtype=np.int64)
     fstat = np.tile([-np.inf, np.inf, 0.0], (nw, 1))
+    state = np.zeros(4, dtype=np.int64)  # step, records, snapshots, status: carried from chunk to chunk
+    Mt, Ct, gt = train.M.astype(float), train.C.astype(float), train.g.astype(float)
+    wheel_dof, wheel_r = train.wheel_dof.astype(np.int64), train.wheel_r.astype(float)
+    code = 1 if scheme == "implicit" else 0
+    fref = force_scale(F)  # the tolerance's scale, from the static contact forces (the same for every chunk)
     wall_setup = _time.perf_counter()
-    n_rec, steps, status = coupled_vertical(
+    n_rec, steps, status = run_chunks(lambda last: coupled_vertical(
         pk, fixed, mesh.x, newmark.beta, newmark.gamma, grid.dt,
-        Kinv, train.M.astype(float), train.C.astype(float), train.g.astype(float),
-        train.wheel_dof.astype(np.int64), train.wheel_r.astype(float), law.code, Kc,
-        float(irregularity[0]), float(irregularity[1]), irregularity_ramp, 1 if scheme == "implicit" else 0,
+        Kinv, Mt, Ct, gt, wheel_dof, wheel_r, law.code, Kc,
+        float(irregularity[0]), float(irregularity[1]), irregularity_ramp, code,
         tol, max_iter,
-        table, grid.t0, grid.n_steps, grid.rec_start, grid.every, snap_steps,
+        table, grid.t0, last, grid.rec_start, grid.every, snap_steps, fref,
         z, zd, zdd, u, ud, udd, F,
-        out["t"], out["s"], out["v"], out["a"], out_F, out_y, out_u, snaps, snap_s, info, fstat,
-    )
+        out["t"], out["s"], out["v"], out["a"], out_F, out_y, out_u, snaps, snap_s, info, fstat, state,
+    ), state, grid, table, chunk, progress)
     wall = _time.perf_counter() - wall0
     n_snap = int(np.searchsorted(snap_steps, steps, side="right")) if status >= 2 else snap_steps.size
     r = mesh.x.copy() if r_out is None else np.asarray(r_out, dtype=float)

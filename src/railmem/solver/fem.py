@@ -23,10 +23,12 @@ from .history import History
 from .mem import (
     _STATUS,
     _WARM,
+    CHUNK,
     TimeGrid,
     end_constraints,
     initial_acceleration,
     load_vector,
+    run_chunks,
     sample,
     stack_parts,
     steady_state,
@@ -56,12 +58,15 @@ def run_fem_moving_loads(
     r_out: np.ndarray,
     newmark=None,
     end_condition: str = "clamped",
+    chunk: float = CHUNK,
+    progress=None,
 ) -> History:
     """Point loads ``forces`` [N, down] at ``offsets`` [m] from the travel s(t), on the fixed uniform ``mesh``.
 
     The run starts from the state that is steady in the frame moving at the initial speed (solved on this
     mesh), with the fixed-frame velocity -s' y_r (L2-projected), so that it matches the MEM's start.
-    Snapshots are sampled at ``r_out`` [m] relative to the travel.
+    Snapshots are sampled at ``r_out`` [m] relative to the travel. Runs the compiled loop in chunks of
+    ``chunk`` s, calling ``progress(t, speed)`` after each.
     """
     from .newmark import Newmark
 
@@ -92,11 +97,12 @@ def run_fem_moving_loads(
     snap_steps = grid.snapshot_steps()
     snaps = np.zeros((snap_steps.size, mesh.n_dof))
     snap_s = np.zeros(snap_steps.size)
-    n_rec, steps, status = _kernels.fem_moving_loads(
+    state = np.zeros(4, dtype=np.int64)  # step, records, snapshots, status: carried from chunk to chunk
+    n_rec, steps, status = run_chunks(lambda last: _kernels.fem_moving_loads(
         P, newmark.beta, newmark.gamma, grid.dt, float(mesh.x[0]), h, offsets, forces, table, grid.t0,
-        grid.n_steps, grid.rec_start, grid.every, snap_steps, z, zd, zdd,
-        out["t"], out["s"], out["v"], out["a"], out_y, snaps, snap_s,
-    )
+        last, grid.rec_start, grid.every, snap_steps, z, zd, zdd,
+        out["t"], out["s"], out["v"], out["a"], out_y, snaps, snap_s, state,
+    ), state, grid, table, chunk, progress)
     wall = _time.perf_counter() - wall0
     n_snap = int(np.searchsorted(snap_steps, steps, side="right")) if status == 2 else snap_steps.size
     prof = np.array([sample(mesh, snaps[i], snap_s[i] + r_out) for i in range(n_snap)]).reshape(n_snap, r_out.size)

@@ -17,7 +17,7 @@ from ._track import pack_parts
 from .history import History, Status
 from .newmark import Newmark
 
-__all__ = ["TimeGrid", "stack_parts", "end_constraints", "steady_state", "run_mem_moving_loads", "sample"]
+__all__ = ["TimeGrid", "stack_parts", "end_constraints", "steady_state", "run_mem_moving_loads", "sample", "run_chunks"]
 
 _STATUS = {0: Status.END_TIME, 1: Status.HALTED, 2: Status.DIVERGED}
 
@@ -102,7 +102,22 @@ def sample(mesh: Mesh, z: np.ndarray, r: np.ndarray) -> np.ndarray:
 
 _WARM: set[str] = set()
 
+#: simulated time [s] a compiled kernel runs between two progress reports
+CHUNK = 0.5
 
+
+def run_chunks(kernel, state: np.ndarray, grid: TimeGrid, table: np.ndarray, chunk: float, progress):
+    """Call ``kernel(last_step)`` (a compiled loop that goes on from step ``state[0]``) in chunks of about
+    ``chunk`` s of simulated time up to the grid's last step or a status other than 0, calling
+    ``progress(t, speed)`` after each chunk when given. Returns the last call's (n_records, step, status)."""
+    per = max(1, int(round(chunk / grid.dt)))
+    while True:
+        n_rec, steps, status = kernel(min(int(state[0]) + per, grid.n_steps))
+        if progress is not None:
+            t = grid.t0 + steps * grid.dt
+            progress(t, float(_kernels.motion_at(table, t)[1]))
+        if status != 0 or steps >= grid.n_steps:
+            return n_rec, steps, status
 
 
 def run_mem_moving_loads(
@@ -117,8 +132,11 @@ def run_mem_moving_loads(
     piecewise: bool = False,
     end_condition: str = "clamped",
     upwind_jumps: bool = True,
+    chunk: float = CHUNK,
+    progress=None,
 ) -> History:
-    """Point loads ``forces`` [N, down] at ``offsets`` [m] in the moving frame, speed from ``table``."""
+    """Point loads ``forces`` [N, down] at ``offsets`` [m] in the moving frame, speed from ``table``.
+    Runs the compiled loop in chunks of ``chunk`` s, calling ``progress(t, speed)`` after each."""
     if "mem_moving_loads" not in _WARM:
         _WARM.add("mem_moving_loads")
         tiny = Mesh(np.array([-1.0, 0.0, 1.0]))
@@ -144,11 +162,12 @@ def run_mem_moving_loads(
     out_y = np.zeros((forces.size, nr))
     snap_steps = grid.snapshot_steps()
     snaps = np.zeros((snap_steps.size, mesh.n_dof))
-    n_rec, steps, status = _kernels.mem_moving_loads(
+    state = np.zeros(4, dtype=np.int64)  # step, records, snapshots, status: carried from chunk to chunk
+    n_rec, steps, status = run_chunks(lambda last: _kernels.mem_moving_loads(
         pk, newmark.beta, newmark.gamma, grid.dt, load_dof, load_n, forces, table, grid.t0,
-        grid.n_steps, grid.rec_start, grid.every, snap_steps, z, zd, zdd,
-        out["t"], out["s"], out["v"], out["a"], out_y, snaps,
-    )
+        last, grid.rec_start, grid.every, snap_steps, z, zd, zdd,
+        out["t"], out["s"], out["v"], out["a"], out_y, snaps, state,
+    ), state, grid, table, chunk, progress)
     wall = _time.perf_counter() - wall0
     n_snap = int(np.searchsorted(snap_steps, steps, side="right")) if status == 2 else snap_steps.size
     return History(
