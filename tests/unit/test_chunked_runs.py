@@ -13,7 +13,7 @@ from railmem.simulate import layout, moving_mesh
 from railmem.solver.coupled import ContactLaw, run_coupled
 from railmem.solver.fem import fem_mesh, run_fem_moving_loads
 from railmem.solver.history import History, Status
-from railmem.solver.mem import TimeGrid, run_mem_moving_loads
+from railmem.solver.mem import _WARM, TimeGrid, run_mem_moving_loads
 from railmem.track.mesh import uniform_mesh
 
 ONE = 100.0  # [s]: longer than any run here, so the whole run is one chunk
@@ -175,9 +175,13 @@ def test_progress_is_called_after_every_chunk_with_increasing_times(track_and_me
     (FIG32, ["solver.end=1.2", "output.snapshot_times=[]"]),
     (FIG32, ["solver.end=1.2", "solver.method=fem", "output.snapshot_times=[]"]),
     (FIG45, ["solver.end=0.8", "solver.settle_time=0.3", "output.snapshot_times=[]"]),
-], ids=["mem-load", "fem-load", "3dof"])
+    (FIG45, ["solver.end=0.8", "solver.settle_time=0.3", "solver.method=fem", "output.snapshot_times=[]"]),
+], ids=["mem-load", "fem-load", "3dof", "3dof-fem"])
 def test_run_reports_progress_for_moving_loads_fem_and_the_3dof_train(source, sets):
-    """simulate.run passes ``progress`` down: called every 0.5 s of simulated time, with the time and speed."""
+    """simulate.run passes ``progress`` down: called every 0.5 s of simulated time, with the time and speed.
+    (The 3-DOF FEM run's compile-time warm-up once put its tiny rail around the travel at the start of the
+    settling phase, -21 m here, while its wheel stood at s(0) = 0: forced to run again.)"""
+    _WARM.discard(("coupled", "fem"))
     calls = []
     res = run(load_scenario(source, sets), progress=lambda t, v: calls.append((t, v)))
     t = np.array([c[0] for c in calls])

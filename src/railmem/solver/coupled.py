@@ -149,7 +149,8 @@ def run_coupled(
     """
     if ("coupled", method) not in _WARM:  # compile (or load from cache) outside the measured time
         _WARM.add(("coupled", method))
-        tiny = Mesh(np.linspace(-4.0, 4.0, 9) + (table[0, 1] if method == "fem" else 0.0))
+        # the tiny run starts at t = 0 (no settling phase): its FEM rail lies around the travel s(0)
+        tiny = Mesh(np.linspace(-4.0, 4.0, 9) + (_motion0(table, 0.0)[0] if method == "fem" else 0.0))
         run_coupled(track, tiny, _tiny_train(train), law, table=table, irregularity=irregularity, scheme=scheme,
                     grid=TimeGrid.build(dt=grid.dt, settle=0.0, duration=grid.dt, every=1, snapshot_times=[]),
                     newmark=newmark, method=method, end_condition="clamped", tol=tol, max_iter=max_iter)
