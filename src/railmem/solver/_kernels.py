@@ -7,9 +7,10 @@ state, the outputs) and in ``state`` = (step, records written, snapshots taken, 
 place. The drivers call them in chunks of simulated time and report progress in between; a run in many
 chunks is bit-identical to a run in one, since every step is computed from the global step index and the
 same state. Step 0 is recorded by the call that starts there; a call that starts at a later step (where the
-previous one ended, recorded then) goes on from the step after it. Newmark's constants follow Eqs. 3.14-3.20:
-a0 = 1/(beta dt^2), a1 = gamma/(beta dt), a2 = 1/(beta dt), a3 = 1/(2 beta) - 1, a4 = gamma/beta - 1,
-a5 = dt (gamma/(2 beta) - 1).
+previous one ended, recorded then) goes on from the step after it.
+
+Newmark's constants follow Eqs. 3.14-3.20: a0 = 1/(beta dt^2), a1 = gamma/(beta dt), a2 = 1/(beta dt),
+a3 = 1/(2 beta) - 1, a4 = gamma/beta - 1, a5 = dt (gamma/(2 beta) - 1).
 
 Status codes: 0 = reached the end time, 1 = halted, 2 = diverged (non-finite or runaway state).
 """
