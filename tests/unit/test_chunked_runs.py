@@ -188,3 +188,26 @@ def test_run_reports_progress_for_moving_loads_fem_and_the_3dof_train(source, se
     assert t.size >= 3 and np.all(np.diff(t) > 0)
     assert t[-1] == pytest.approx(res.summary["final_time_s"], abs=1e-9)
     assert calls[-1][1] == pytest.approx(res.summary["final_speed_m_s"], abs=1e-12)
+
+
+@pytest.mark.parametrize("scheme", ["implicit", "explicit"])
+def test_railcar_runs_in_chunks_are_bit_identical(monkeypatch, scheme):
+    """A braking railcar (brakes on after 0.1 s of settling) in one chunk and in chunks of 0.02 s and 0.013 s
+    (65 steps, rounded to whole multiples of the receptance refresh): every recorded array equal bit for bit."""
+    import functools
+
+    import railmem.simulate as sim
+    from railmem.solver.railcar import run_railcars
+
+    s = load_scenario(None, ["solver.end=0.3", "solver.settle_time=0.1", f'solver.scheme="{scheme}"',
+                             "output.snapshot_times=[0.0, 0.15]", "output.every=7"])
+    out = {}
+    for chunk in (ONE, 0.02, 0.013):
+        monkeypatch.setattr(sim, "run_railcars", functools.partial(run_railcars, chunk=chunk))
+        out[chunk] = run(s)
+    for chunk in (0.02, 0.013):
+        a, b = out[ONE].fields, out[chunk].fields
+        for name, (_, x, _) in {**a.variables, **a.coords}.items():
+            y = (b.variables | b.coords)[name][1]
+            assert x.shape == y.shape and np.array_equal(x, y, equal_nan=x.dtype.kind == "f"), (chunk, name)
+        assert out[ONE].summary["steps"] == out[chunk].summary["steps"]

@@ -93,8 +93,8 @@ def railcar_train(
     pk, fixed_frame, mesh_x, beta, gamma, dt,
     Kinv, Mt, Ct, gt, hs, hr, Hf, hc, mass, res,
     wheel_r0, wheel_car, Kc, law, Rw, Jw, Tb, adh, kappa, cpl,
-    irr_a, irr_l, irr_ramp, scheme, tol, max_iter, passes, refresh,
-    v0, stop_speed, n_settle, n_prescribed, t_start, t0, n_steps, rec_start, every, snap_steps,
+    irr_a, irr_l, irr_ramp, scheme, tol, fref, max_iter, passes, refresh,
+    v0, stop_speed, n_settle, n_prescribed, t_start, step_offset, n_steps, rec_start, every, snap_steps,
     z, zd, zdd, u, ud, udd, F, s, V, acc, om, fa, Pc,
     out_t, out_s, out_v, out_a, out_F, out_f, out_om, out_yr, out_u, out_P, snaps, snap_s, info, fstat,
 ):  # pragma: no cover - compiled
@@ -103,7 +103,10 @@ def railcar_train(
     coefficients per kg; per wheel (4 nc): wheel_r0 [m], wheel_car, Kc, Rw [m], Jw [kg m^2], Tb [N m],
     kappa; adh = (k_A, k_S, mu_0, A, B); cpl (nc - 1, 4) = stiffness, damping, gap, symmetric (0/1). State arrays are
     updated in place. Steps up to ``n_settle`` settle (results start after them); up to ``n_prescribed`` the
-    speed is held at v0 with the brakes off. Returns (n_records, last step, status)."""
+    speed is held at v0 with the brakes off. ``t_start`` [s] is the time of the run's first step and
+    ``step_offset`` the run's step number of this call's step 0 (a run goes in chunks: every time is computed
+    from the run's step number, so the chunking does not change the result); ``fref`` [N] is the force scale
+    of the contact tolerance. Returns (n_records, last step, status)."""
     n = pk.shape[1]
     ndof = 2 * n
     nc = mass.size
@@ -136,10 +139,6 @@ def railcar_train(
     fan = np.zeros(nw)
     Pn = np.zeros(max(ncp, 1))
     fsum = np.zeros(nc)
-    fref = 0.0
-    for j in range(nw):
-        fref = max(fref, abs(F[j]))
-    fref = max(fref, 1.0)
     if fixed_frame:
         if not factor_only(pk, 0.0, 0.0, fac):
             return 0, 0, 2
@@ -152,7 +151,7 @@ def railcar_train(
     long_it_total = 0
     have_cols = False
     while True:
-        t = t0 + step * dt
+        t = t_start + (step_offset + step) * dt
         if step >= rec_start and (step - rec_start) % every == 0 and n_rec < out_t.size:
             out_t[n_rec] = t
             for c in range(nc):
@@ -184,7 +183,7 @@ def railcar_train(
             break
         step += 1
         settle = step <= n_prescribed  # speed prescribed (settling, or a constant-speed run)
-        ramp = _ramp(t0 + step * dt - t_start, irr_ramp)
+        ramp = _ramp((step_offset + step) * dt, irr_ramp)
         for c in range(nc):
             Vp[c] = v0 if settle else max(V[c] + dt * acc[c], 0.0)
             ap[c] = 0.0 if settle else acc[c]

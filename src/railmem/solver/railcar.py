@@ -156,7 +156,11 @@ def run_railcars(
     fstat = np.tile([-np.inf, np.inf, 0.0], (nw, 1))
     step0 = 0
     status = 0
-    chunk_steps = max(1, int(round(chunk / dt)))
+    # chunks are whole multiples of the receptance refresh (a chunk starts on a refresh step) and the contact
+    # tolerance's force scale is the static load's, fixed before the first chunk: the result does not depend
+    # on the chunk length (tests/unit/test_chunked_runs.py)
+    chunk_steps = refresh * max(1, int(round(chunk / dt / refresh)))
+    fref = max(1.0, float(np.max(np.abs(F)))) if F.size else 1.0
     # the state arrays carry over from chunk to chunk; each chunk starts at step0 and records from its start
     while True:
         last = min(step0 + chunk_steps, cap if total_steps is None else total_steps)
@@ -179,8 +183,8 @@ def run_railcars(
             r0, wheel_car, Kc, law.code, train.wheel_radius, train.wheel_inertia, train.brake_torque,
             train.adhesion, train.kappa, train.couplers.reshape(-1, 4),
             float(irregularity[0]), float(irregularity[1]), irregularity_ramp, 1 if scheme == "implicit" else 0,
-            tol, max_iter, passes, refresh, float(v0), stop_speed, n_settle - step0, n_prescribed - step0, t0,
-            t0 + step0 * dt, n_local,
+            tol, fref, max_iter, passes, refresh, float(v0), stop_speed, n_settle - step0, n_prescribed - step0, t0,
+            step0, n_local,
             rec_start_local, every, sel.astype(np.int64),
             z, zd, zdd, u, ud, udd, F, s, V, acc, om, fa, Pc,
             o["t"], o_s, o_v, o_a, o_F, o_f, o_om, o_yr, o_u, o_P, sn, sn_s, info, fstat,
@@ -192,7 +196,9 @@ def run_railcars(
         n_snap_done = int(np.searchsorted(sel, steps, side="right"))
         snaps.append(sn[:n_snap_done])
         snap_s.append(sn_s[:n_snap_done])
-        info_tot += info
+        info_tot[0] += info[0]  # contact iterations, summed
+        info_tot[1] = max(info_tot[1], info[1])  # the most iterations one step took
+        info_tot[2] += info[2]  # longitudinal iterations, summed
         step0 += steps
         if progress is not None:
             progress(t0 + step0 * dt, float(V[0]))
