@@ -88,7 +88,8 @@ def factor_solve_step(pk, v, a, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, x
 @njit(inline="always", **_OPTS)
 def factor_forward(pk, v, a, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, x):  # pragma: no cover
     """The first pass of :func:`factor_solve_step`: factors into ``fac``, history part into ``h``, and
-    the forward-substituted right-hand side into ``x``; ``_back`` finishes the solve."""
+    the forward-substituted right-hand side into ``x``; ``_back`` finishes the solve. ``h`` and ``x`` are
+    also its scratch: they may alias only when z = z' = z'' = 0 (as in :func:`factor_only`)."""
     n = pk.shape[1]
     v2 = v * v
     # K_eff = KB + v KV + v^2 KV2 + a KA into fac, one flat loop (SIMD); the elimination overwrites it row by row
@@ -100,15 +101,19 @@ def factor_forward(pk, v, a, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, x): 
     kf = fac.reshape(n * N_COL)
     for q in range(n * N_COL):
         kf[q] = kb[q] + v * kv[q] + v2 * kv2[q] + a * ka[q]
-    # u_j, w_j of node j (Newmark vectors) computed on the fly for j = i - 1, i, i + 1
+    # the Newmark vectors u = a0 z + a2 z' + a3 z'' (in h) and w = a1 z + a4 z' + a5 z'' (in x), one flat
+    # SIMD loop; the node loop reads node i + 1's before row i + 1 overwrites them with its results
+    for q in range(2 * n):
+        h[q] = a0 * z[q] + a2 * zd[q] + a3 * zdd[q]
+        x[q] = a1 * z[q] + a4 * zd[q] + a5 * zdd[q]
     up0 = 0.0
     up1 = 0.0
     wp0 = 0.0
     wp1 = 0.0
-    uc0 = a0 * z[0] + a2 * zd[0] + a3 * zdd[0]
-    uc1 = a0 * z[1] + a2 * zd[1] + a3 * zdd[1]
-    wc0 = a1 * z[0] + a4 * zd[0] + a5 * zdd[0]
-    wc1 = a1 * z[1] + a4 * zd[1] + a5 * zdd[1]
+    uc0 = h[0]
+    uc1 = h[1]
+    wc0 = x[0]
+    wc1 = x[1]
     # previous row's factors
     p00 = 0.0
     p01 = 0.0
@@ -127,10 +132,10 @@ def factor_forward(pk, v, a, p, z, zd, zdd, a0, a2, a3, a1, a4, a5, fac, h, x): 
     for i in range(n):
         # node i + 1 (the last row reads itself again: its super-diagonal coefficients are zero, no branch)
         j = min(2 * i + 2, 2 * n - 2)
-        un0 = a0 * z[j] + a2 * zd[j] + a3 * zdd[j]
-        un1 = a0 * z[j + 1] + a2 * zd[j + 1] + a3 * zdd[j + 1]
-        wn0 = a1 * z[j] + a4 * zd[j] + a5 * zdd[j]
-        wn1 = a1 * z[j + 1] + a4 * zd[j + 1] + a5 * zdd[j + 1]
+        un0 = h[j]
+        un1 = h[j + 1]
+        wn0 = x[j]
+        wn1 = x[j + 1]
         # history part of row i: M u + (C0 + v C1) w over blocks (i-1, i, i+1)
         h0 = (pk[_M, i, 0] * up0 + pk[_M, i, 1] * up1 + pk[_M, i, 4] * uc0 + pk[_M, i, 5] * uc1
               + pk[_M, i, 8] * un0 + pk[_M, i, 9] * un1
