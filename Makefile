@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 export NUMBA_CACHE_DIR ?= $(CURDIR)/.numba_cache
 
-.PHONY: run test bench lint docs clean
+.PHONY: run test bench lint docs scenarios clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -26,6 +26,9 @@ bench: $(STAMP)
 
 docs: $(STAMP)
 	$(BIN)/python -c "from railmem.scenario import scenario_reference as r; open('docs/scenario-reference.md', 'w').write(r())"
+
+scenarios: $(STAMP)
+	$(BIN)/python -m railmem.studies.scenarios --write scenarios
 
 lint: $(STAMP)
 	$(BIN)/python -m ruff check src tests benchmarks examples

@@ -30,10 +30,11 @@ import numpy as np
 from ..scenario import Scenario, load_scenario
 from ..solver.analytical import infinite_beam_steady_state, modal_steady_state
 from ._runner import run_many
+from .scenarios import ThesisCase
 
 __all__ = [
     "SPEED", "DECELERATION", "LOAD", "DT", "SNAPSHOT_S", "MODAL_LENGTH", "MODAL_MODES", "QUICK_TIMING_S",
-    "moving_load_scenario", "fig3_2a", "fig3_2b", "timing", "reproduce",
+    "moving_load_scenario", "fig3_2a", "fig3_2b", "timing", "reproduce", "cases",
 ]
 
 #: initial speed [m/s], deceleration [m/s^2], load [N], time step [s] (section 3.6)
@@ -167,3 +168,30 @@ def timing(quick: bool = False, workers: int | None = None) -> dict[str, Any]:
 def reproduce(quick: bool = False, workers: int | None = None) -> dict[str, Any]:
     """Every figure of chapter 3, keyed "fig3_2a", "fig3_2b", and the wall times ("timing")."""
     return {fn.__name__: fn(quick=quick, workers=workers) for fn in (fig3_2a, fig3_2b, timing)}
+
+
+def cases() -> dict[str, ThesisCase]:
+    """The chapter's cases as scenario files (:mod:`railmem.studies.scenarios`): Fig. 3.2(a) and (b) and the
+    wall-time comparison, each by the MEM and the FEM."""
+    out: dict[str, ThesisCase] = {}
+    other = {"mem": "fem", "fem": "mem"}
+    for m in ("mem", "fem"):
+        out[f"ch3_fig3_2a_{m}"] = ThesisCase(
+            moving_load_scenario(m, 0.0),
+            f"Fig. 3.2(a): rail profile under a 1 kN load at a constant 70 m/s, after {SNAPSHOT_S:g} s "
+            f"({m.upper()}; against the analytical and modal solutions)", "ch3.fig3_2a",
+            notes=(f"The figure's other run: ch3_fig3_2a_{other[m]}.toml (solver.method = \"{other[m]}\").",))
+    for m in ("mem", "fem"):
+        out[f"ch3_fig3_2b_{m}"] = ThesisCase(
+            moving_load_scenario(m, DECELERATION),
+            f"Fig. 3.2(b): rail profile {SNAPSHOT_S:g} s after the 1 kN load starts decelerating at "
+            f"{DECELERATION:g} m/s^2 from 70 m/s ({m.upper()})", "ch3.fig3_2b",
+            notes=(f"The figure's other run: ch3_fig3_2b_{other[m]}.toml (solver.method = \"{other[m]}\").",))
+    for m in ("mem", "fem"):
+        out[f"ch3_timing_{m}"] = ThesisCase(
+            moving_load_scenario(m, DECELERATION, end="halt", snapshot_times=(), every=100),
+            f"section 3.6, cost of the MEM and the FEM: the braking from 70 m/s at {DECELERATION:g} m/s^2 to rest "
+            f"({m.upper()}; compare summary.json's wall_time_s)", "ch3.timing",
+            notes=(f"`railmem reproduce --quick` stops it after {QUICK_TIMING_S:g} s (solver.end = "
+                   f"{QUICK_TIMING_S:g}).",))
+    return out

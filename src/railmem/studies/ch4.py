@@ -34,6 +34,7 @@ from ..results.result import Result
 from ..scenario import Scenario, load_scenario
 from ..train.sprung_mass import SprungMass
 from ._runner import default_workers, run_many
+from .scenarios import ThesisCase, values
 
 __all__ = [
     "SPEEDS", "LAWS", "WHEEL_LOADS", "DT", "SETTLE_S", "RECORD_S", "ProfileCase", "CASE_1", "CASE_2",
@@ -41,7 +42,7 @@ __all__ = [
     "constant_speed_scenario", "profile_scenario", "phase_windows", "run_metrics", "phase_metrics", "run_constant",
     "wheelset_frequency",
     "fig4_5", "fig4_6", "fig4_7", "fig4_8", "table4_3", "table4_4", "table4_5", "table4_6", "fig4_9",
-    "fig4_10", "fig4_11", "fig4_12", "table4_7", "table4_8", "reproduce",
+    "fig4_10", "fig4_11", "fig4_12", "table4_7", "table4_8", "reproduce", "cases",
 ]
 
 #: train speeds of Figs. 4.6-4.8 and Tables 4.3-4.5 [m/s]
@@ -453,4 +454,96 @@ def reproduce(quick: bool = False, workers: int | None = None) -> dict[str, Any]
     for fn in (fig4_5, fig4_6, fig4_7, fig4_8, table4_4, table4_5, fig4_9, table4_7, table4_8, fig4_10,
                fig4_11, fig4_12):
         out[fn.__name__] = fn(quick=quick, workers=workers)
+    return out
+
+
+# ------------------------------------------------------------------------------------------- scenario files
+def _masses(loads: Sequence[float]) -> str:
+    """``train.cars.0.car_body_mass`` values [kg] that give the wheel loads [N] (m1 = W/g - m2 - m3)."""
+    return values([SprungMass().with_wheel_load(w).car_body_mass for w in loads], exact=True)
+
+
+def cases() -> dict[str, ThesisCase]:
+    """The chapter's cases as scenario files (:mod:`railmem.studies.scenarios`): one per figure and table (two
+    for the figures that compare two runs), each a cell of the figure's or table's grid."""
+    speeds = ("motion.initial_speed", values(SPEEDS))
+    laws = ("contact.law", ",".join(LAWS))
+    loads = ("train.cars.0.car_body_mass", _masses(WHEEL_LOADS))
+    load_note = (f"train.cars.0.car_body_mass = {_masses(WHEEL_LOADS).replace(',', ', ')} kg gives the wheel "
+                 f"loads W = {values(WHEEL_LOADS, 1e-3).replace(',', ', ')} kN (m1 = W/g - m2 - m3).")
+    fig_amps = ("irregularity.amplitude", values(np.round(np.arange(0.0, 2.0001, 0.1), 10) * 1e-3))
+    fig_lams = ("irregularity.wavelength", values(np.round(np.arange(0.5, 5.0001, 0.1), 10)))
+    case1_amps = ("irregularity.amplitude", values((0.01e-3, *np.round(np.arange(0.2, 2.0001, 0.2), 10) * 1e-3)))
+    profile_note = ("motion.phases: Table 4.6's profile (from rest, accelerate to t1, cruise to t2, decelerate to "
+                    "rest at t3); the histories are split at t1 and t2 for the per-phase metrics.")
+    w75, w55 = WHEEL_LOADS[1], WHEEL_LOADS[0]
+    out: dict[str, ThesisCase] = {}
+    for name, dt, scheme, other in (("implicit", 5.0e-4, "implicit", "explicit"),
+                                    ("explicit", 2.0e-4, "explicit", "implicit")):
+        out[f"ch4_fig4_5_{name}"] = ThesisCase(
+            constant_speed_scenario(70.0, 0.5e-3, 0.5, "hertz", dt=dt, scheme=scheme),
+            f"Fig. 4.5: contact force history at 70 m/s on a 0.5 mm / 0.5 m irregularity, {name} scheme, "
+            f"dt = {dt:g} s", "ch4.fig4_5", notes=(f"The figure's other run: ch4_fig4_5_{other}.toml.",))
+    out["ch4_fig4_6_v70_a1mm_hertz"] = ThesisCase(
+        constant_speed_scenario(70.0, 1.0e-3, 0.5, "hertz"),
+        "Fig. 4.6: DAF against irregularity amplitude 0-2 mm (wavelength 0.5 m) at 50, 70 and 90 m/s, nonlinear "
+        "and linearized Hertz contact", "ch4.fig4_6", vary=(speeds, fig_amps, laws))
+    out["ch4_fig4_7_v70_l2m_hertz"] = ThesisCase(
+        constant_speed_scenario(70.0, 1.5e-3, 2.0, "hertz"),
+        "Fig. 4.7: DAF against irregularity wavelength 0.5-5 m (amplitude 1.5 mm) at 50, 70 and 90 m/s, both "
+        "contact laws", "ch4.fig4_7", vary=(speeds, fig_lams, laws))
+    out["ch4_fig4_8_v70_W55kN_a1mm_hertz"] = ThesisCase(
+        constant_speed_scenario(70.0, 1.0e-3, 0.5, "hertz", wheel_load=w55),
+        "Fig. 4.8(a)-(c): DAF against irregularity amplitude 0-2 mm (wavelength 0.5 m) for wheel loads 55 and "
+        "75 kN, at 50, 70 and 90 m/s, both contact laws", "ch4.fig4_8", vary=(speeds, loads, fig_amps, laws),
+        notes=(load_note,))
+    out["ch4_table4_3_modes_v70"] = ThesisCase(
+        constant_speed_scenario(70.0, 0.0, 0.5),
+        "Table 4.3: exciting frequencies f_e = v / lambda (Eq. 4.6) against the wheel-set frequency of the "
+        "linearized train-track system (Eq. 4.8)", "ch4.wheelset_frequency",
+        notes=("Run with `railmem modes scenarios/ch4_table4_3_modes_v70.toml`: the wheel-set mode's frequency. "
+               "With a non-zero irregularity.amplitude it also prints f_e at the initial speed and each mode's "
+               "resonant speed; Table 4.3's grid is motion.initial_speed = 50, 70, 90 x irregularity.wavelength "
+               "= 0.5, 1, ..., 5.",))
+    out["ch4_table4_4_v70_W75kN_a2mm"] = ThesisCase(
+        constant_speed_scenario(70.0, 2.0e-3, 0.5, "hertz", wheel_load=w75),
+        "Table 4.4: occurrence of the jumping wheel (contact force zero after the settling) at wavelength "
+        "0.5 m, amplitudes 0.01, 1 and 2 mm, wheel loads 55 and 75 kN, 50, 70 and 90 m/s", "ch4.table4_4",
+        vary=(speeds, loads, ("irregularity.amplitude", values((0.01e-3, 1.0e-3, 2.0e-3))),), notes=(load_note,))
+    out["ch4_table4_5_v70_W75kN_l2.5m"] = ThesisCase(
+        constant_speed_scenario(70.0, 2.0e-3, 2.5, "hertz", wheel_load=w75),
+        "Table 4.5: occurrence of the jumping wheel at amplitude 2 mm, wavelengths 0.5, 2.5 and 4 m, wheel "
+        "loads 55 and 75 kN, 50, 70 and 90 m/s", "ch4.table4_5",
+        vary=(speeds, loads, ("irregularity.wavelength", values((0.5, 2.5, 4.0)))), notes=(load_note,))
+    for case, other in ((CASE_2, CASE_1), (CASE_1, CASE_2)):
+        tag = case.name.replace(" ", "").lower()
+        out[f"ch4_fig4_9_{tag}"] = ThesisCase(
+            profile_scenario(case, 2.0e-3, 1.0),
+            f"Fig. 4.9: force factor history on a 2 mm / 1 m irregularity, {case.name} of Table 4.6 "
+            f"({case.acceleration:g} m/s^2 to {case.t1:g} s, cruise to {case.t2:g} s, to rest at {case.t3:g} s)"
+            + (" (the figure's profile)" if case is CASE_2 else ""), "ch4.fig4_9",
+            notes=(profile_note, f"Table 4.6's other profile: ch4_fig4_9_{other.name.replace(' ', '').lower()}"
+                   ".toml."))
+    out["ch4_table4_7_case1_a1.2mm"] = ThesisCase(
+        profile_scenario(CASE_1, 1.2e-3, 1.0),
+        "Table 4.7: occurrence of the jumping wheel per phase of Case 1 (Table 4.6), wavelength 1 m, amplitudes "
+        "0.01-2 mm", "ch4.table4_7", vary=(("irregularity.amplitude", values(TABLE_4_7_AMPLITUDES)),),
+        notes=(profile_note,))
+    out["ch4_table4_8_case1_l2.5m"] = ThesisCase(
+        profile_scenario(CASE_1, 2.0e-3, 2.5),
+        "Table 4.8: occurrence of the jumping wheel per phase of Case 1, amplitude 2 mm, wavelengths 0.5-4 m",
+        "ch4.table4_8", vary=(("irregularity.wavelength", values(TABLE_4_8_WAVELENGTHS)),), notes=(profile_note,))
+    out["ch4_fig4_10_case1_a1mm"] = ThesisCase(
+        profile_scenario(CASE_1, 1.0e-3, 1.0),
+        "Fig. 4.10: DAF per phase of Case 1 against irregularity amplitude (wavelength 1 m)", "ch4.fig4_10",
+        vary=(case1_amps,), notes=(profile_note,))
+    out["ch4_fig4_11_case1_l3m"] = ThesisCase(
+        profile_scenario(CASE_1, 2.0e-3, 3.0),
+        "Fig. 4.11: DAF per phase of Case 1 against irregularity wavelength (amplitude 2 mm)", "ch4.fig4_11",
+        vary=(("irregularity.wavelength", values(np.round(np.arange(0.5, 5.0001, 0.25), 10))),),
+        notes=(profile_note,))
+    out["ch4_fig4_12_case1_W55kN_a1mm"] = ThesisCase(
+        profile_scenario(CASE_1, 1.0e-3, 1.0, wheel_load=w55),
+        "Fig. 4.12: DAF per phase of Case 1 against irregularity amplitude (wavelength 1 m) for wheel loads 55 "
+        "and 75 kN", "ch4.fig4_12", vary=(loads, case1_amps), notes=(load_note, profile_note))
     return out

@@ -32,12 +32,13 @@ import numpy as np
 from ..results.result import Result
 from ..scenario import Scenario, load_scenario
 from ._runner import default_workers, run_many
+from .scenarios import ThesisCase, values
 from .torques import optimal_and_critical_torques, sliding_wheels
 
 __all__ = [
     "SPEEDS", "TABLE_5_3_TORQUES", "FIG_TORQUES", "QUICK_TORQUES", "ZERO_TORQUE_DURATION", "TRAILING", "LEADING",
     "braking_scenario", "braking_metrics", "sweep", "table5_3", "fig5_3", "fig5_4", "fig5_6", "fig5_7", "fig5_8",
-    "fig5_9", "fig5_10", "fig5_11", "torque_limits", "reproduce",
+    "fig5_9", "fig5_10", "fig5_11", "torque_limits", "reproduce", "cases",
 ]
 
 #: initial train speeds of Figs. 5.6-5.8 [m/s]
@@ -348,4 +349,61 @@ def reproduce(quick: bool = False, workers: int | None = None) -> dict[str, Any]
     out: dict[str, Any] = {}
     for fn in (table5_3, fig5_3, fig5_4, fig5_6, fig5_7, fig5_8, fig5_9, fig5_10, fig5_11, torque_limits):
         out[fn.__name__] = fn(quick=quick, workers=workers)
+    return out
+
+
+# ------------------------------------------------------------------------------------------- scenario files
+def _t(torque: float) -> str:
+    return f"T{torque / 1e3:g}kNm"
+
+
+def cases() -> dict[str, ThesisCase]:
+    """The chapter's cases as scenario files (:mod:`railmem.studies.scenarios`): one per figure and table (two
+    for Fig. 5.3, MEM and FEM), each a cell of its grid, and the base case of the optimal and critical torques."""
+    torques = ("motion.braking_torque", values(FIG_TORQUES))
+    speeds = ("motion.initial_speed", values(SPEEDS))
+    conditions = ("adhesion.condition", "dry,wet")
+    zero = (f"The grid's zero torque runs solver.end = {ZERO_TORQUE_DURATION:g} (the train does not halt "
+            "without brakes).",)
+    out: dict[str, ThesisCase] = {}
+    t = 13.0e3
+    out[f"ch5_table5_3_v70_{_t(t)}_dry"] = ThesisCase(
+        braking_scenario(t, 70.0, "dry"),
+        "Table 5.3: the mode of behaviour of each wheel (t_s, sliding) and the braking time at 70 m/s, dry, "
+        "against the braking torque", "ch5.table5_3",
+        vary=(("motion.braking_torque", values(TABLE_5_3_TORQUES)),))
+    other = {"mem": "fem", "fem": "mem"}
+    for m in ("mem", "fem"):
+        out[f"ch5_fig5_3_{m}"] = ThesisCase(
+            braking_scenario(FIG5_3_TORQUE, 70.0, "dry", method=m, end=1.0, snapshot_times=(0.5, 1.0)),
+            f"Fig. 5.3: rail profiles 0.5 s and 1.0 s after the brakes (25 kN m, 70 m/s, dry), {m.upper()}",
+            "ch5.fig5_3", notes=(f"The figure's other run: ch5_fig5_3_{other[m]}.toml.",))
+    out[f"ch5_fig5_4_v70_{_t(FIG5_4_TORQUE)}_dry"] = ThesisCase(
+        braking_scenario(FIG5_4_TORQUE, 70.0, "dry"),
+        "Fig. 5.4: train speed, wheel angular speeds and deceleration histories at 11 kN m, 70 m/s, dry",
+        "ch5.fig5_4")
+    for name, fig, v, t in (("fig5_6", "Fig. 5.6: duration of wheel sliding of the trailing and leading wheels", 90.0,
+                             12.0e3),
+                            ("fig5_7", "Fig. 5.7: braking distance", 50.0, 10.0e3),
+                            ("fig5_8", "Fig. 5.8: DAF in contact force at the trailing and leading wheels", 70.0,
+                             20.0e3)):
+        out[f"ch5_{name}_v{v:g}_{_t(t)}_dry"] = ThesisCase(
+            braking_scenario(t, v, "dry"), f"{fig} against the braking torque at 50, 70 and 90 m/s, dry",
+            f"ch5.{name}", vary=(speeds, torques), notes=zero)
+    for name, fig, t in (("fig5_9", "Fig. 5.9: duration of sliding of the trailing wheel", 8.0e3),
+                         ("fig5_10", "Fig. 5.10: braking distance", 6.0e3),
+                         ("fig5_11", "Fig. 5.11: DAF in contact force at the leading wheel", 13.5e3)):
+        out[f"ch5_{name}_v70_{_t(t)}_wet"] = ThesisCase(
+            braking_scenario(t, 70.0, "wet"), f"{fig} against the braking torque at 70 m/s, dry and wet",
+            f"ch5.{name}", vary=(conditions, torques), notes=zero)
+    lo, hi = LIMIT_BRACKETS["dry"]
+    out["ch5_torques_v70_dry"] = ThesisCase(
+        braking_scenario(lo, 70.0, "dry"),
+        "section 5.6: the optimal torque (largest with no wheel sliding; thesis: about 10 kN m dry, 6 kN m wet) "
+        "and the critical torque (smallest with every wheel sliding) at 70 m/s", "ch5.torque_limits",
+        notes=("Run with `railmem torques scenarios/ch5_torques_v70_dry.toml --resolution 100` (the study "
+               f"brackets {values(LIMIT_BRACKETS['dry']).replace(',', '-')} N m dry, "
+               f"{values(LIMIT_BRACKETS['wet']).replace(',', '-')} N m wet). "
+               "The study's other cases: motion.initial_speed = 50, 90 dry, and adhesion.condition = \"wet\" "
+               f"at 70 m/s (with motion.braking_torque = {LIMIT_BRACKETS['wet'][0]:g}).",))
     return out

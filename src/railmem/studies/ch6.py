@@ -43,6 +43,7 @@ from ..results.result import Result
 from ..scenario import Scenario, load_scenario
 from ..train.railcar import Railcar
 from ._runner import default_workers, run_many
+from .scenarios import ThesisCase, sci, values
 from .torques import optimal_and_critical_torques, sliding_wheels
 
 __all__ = [
@@ -52,7 +53,7 @@ __all__ = [
     "FIG6_5_TORQUE", "HISTORY_TORQUE", "FIG6_11_TORQUE",
     "train_scenario", "train_metrics", "coupler_sweep", "table6_1", "table6_2", "table6_3", "fig6_5", "fig6_6",
     "fig6_7", "fig6_8", "fig6_9", "fig6_10", "fig6_11", "fig6_12", "fig6_13", "fig6_14", "fig6_15",
-    "comfort_limit", "reproduce",
+    "comfort_limit", "reproduce", "cases",
 ]
 
 #: initial speed of sections 6.5-6.6.6 [m/s], and the speeds of Fig. 6.14
@@ -630,4 +631,101 @@ def reproduce(quick: bool = False, workers: int | None = None) -> dict[str, Any]
     for fn in (fig6_5, fig6_6, fig6_7, fig6_8, table6_2, fig6_9, fig6_10, fig6_11, fig6_12, fig6_13, fig6_14,
                fig6_15, comfort_limit):
         out[fn.__name__] = fn(quick=quick, workers=workers)
+    return out
+
+
+# ------------------------------------------------------------------------------------------- scenario files
+def _t(torque: float) -> str:
+    return f"T{torque / 1e3:g}kNm"
+
+
+def cases() -> dict[str, ThesisCase]:
+    """The chapter's cases as scenario files (:mod:`railmem.studies.scenarios`): one per figure and table (one
+    per run for the figures that compare a few runs), each a cell of its grid."""
+    torques = ("motion.braking_torque", values(FIG_TORQUES))
+    quick = (f"`railmem reproduce --quick` runs it for solver.end = {QUICK_END_S:g} s (not to the halt) on "
+             f"motion.braking_torque = {values(QUICK_TORQUES).replace(',', ', ')}.",)
+    out: dict[str, ThesisCase] = {}
+    other = {"mem": "fem", "fem": "mem"}
+    for m in ("mem", "fem"):
+        out[f"ch6_fig6_5_{m}"] = ThesisCase(
+            train_scenario(FIG6_5_TORQUE, 2, method=m, end=1.0, every=10, snapshot_times=(0.5, 1.0)),
+            f"Fig. 6.5: rail profiles 0.5 s and 1.0 s after the brakes (locomotive and a passenger car, 25 kN m, "
+            f"70 m/s, dry), {m.upper()}", "ch6.fig6_5", notes=(f"The figure's other run: ch6_fig6_5_{other[m]}.toml.",))
+    for n in CAR_COUNTS:
+        others = ", ".join(f"ch6_fig6_6_{k}cars_{_t(HISTORY_TORQUE)}.toml" for k in CAR_COUNTS if k != n)
+        out[f"ch6_fig6_6_{n}cars_{_t(HISTORY_TORQUE)}"] = ThesisCase(
+            train_scenario(HISTORY_TORQUE, n),
+            f"Fig. 6.6: coupler force, deceleration and rear bogie pitch histories of trains of 2, 3 and 4 cars "
+            f"(this: {n}) at 13 kN m, 70 m/s, dry" + ("; with the single railcar, Figs. 6.7 and 6.8" if n == 3 else ""),
+            "ch6.fig6_6", notes=(f"The figure's other trains: {others}.",
+                                 f"`railmem reproduce --quick` runs it for solver.end = {QUICK_END_S:g} s."))
+    out[f"ch6_fig6_7_single_{_t(HISTORY_TORQUE)}"] = ThesisCase(
+        train_scenario(HISTORY_TORQUE, 1),
+        "Figs. 6.7 and 6.8: the single railcar against the locomotive of the 3-car train (13 kN m, 70 m/s, dry): "
+        "acceleration, rear bogie pitch and contact force histories", "ch6.fig6_7",
+        notes=(f"The 3-car train: ch6_fig6_6_3cars_{_t(HISTORY_TORQUE)}.toml.",
+               f"`railmem reproduce --quick` runs it for solver.end = {QUICK_END_S:g} s."))
+    lo, hi = LIMIT_BRACKET
+    for name, n in (("single", 1), ("train", 3)):
+        out[f"ch6_table6_2_{name}"] = ThesisCase(
+            train_scenario(lo, n),
+            f"Table 6.2: optimal and critical torques at 70 m/s, dry, of the {'single railcar' if n == 1 else ''}"
+            f"{'3-car train, per car' if n == 3 else ''}", "ch6.table6_2",
+            notes=(f"Run with `railmem torques scenarios/ch6_table6_2_{name}.toml --resolution 250` (the study "
+                   f"brackets {values(LIMIT_BRACKET).replace(',', '-')} N m).",))
+    t = 11.0e3
+    for name, n in (("single", 1), ("train", 3)):
+        out[f"ch6_fig6_9_{name}_{_t(t)}"] = ThesisCase(
+            train_scenario(t, n),
+            "Fig. 6.9: duration of sliding of the locomotive's trailing and leading wheels against the braking "
+            f"torque, single railcar and 3-car train (this: {'single railcar' if n == 1 else '3-car train'}), "
+            "70 m/s, dry", "ch6.fig6_9", vary=(torques,),
+            notes=(f"The figure's other train: ch6_fig6_9_{'train' if n == 1 else 'single'}_{_t(t)}.toml.",))
+    t = 12.5e3
+    out[f"ch6_fig6_10_3cars_{_t(t)}"] = ThesisCase(
+        train_scenario(t, 3),
+        "Fig. 6.10: largest tension and compression of the first coupler against the braking torque, 3 cars, "
+        "70 m/s, dry; also section 6.6.4's accelerations against the comfort limit", "ch6.fig6_10",
+        vary=(torques,), notes=quick)
+    case, gap = 4, 0.02
+    table = ", ".join(f"{i} ({', '.join(map(sci, row))})" for i, row in enumerate(TABLE_6_3, 1))
+    out[f"ch6_fig6_11_case{case}_gap{gap * 1e3:g}mm_{_t(FIG6_11_TORQUE)}"] = ThesisCase(
+        train_scenario(FIG6_11_TORQUE, 3, couplers=_table6_3_couplers(case, gap)),
+        f"Fig. 6.11: the locomotive's largest acceleration and the first coupler's largest compression for the "
+        f"couplers of Table 6.3 (cases 1-8) and gaps 0-40 mm, 3 cars at 13 kN m, 70 m/s, dry (this: case {case}, "
+        f"gap {gap * 1e3:g} mm); also section 6.6.4's critical stiffness", "ch6.fig6_11",
+        notes=(f"The grid: train.couplers.0.gap and train.couplers.1.gap = {values(GAPS).replace(',', ', ')} m "
+               "together; and Table 6.3's case i sets train.couplers.0.stiffness, .0.damping, .1.stiffness, "
+               f".1.damping together to, for i = {table}.",
+               f"`railmem reproduce --quick` runs it for solver.end = {QUICK_END_S:g} s."))
+    passenger = values([Railcar.preset("passenger").with_wheel_load(w).car_body_mass for w in WHEEL_LOADS], exact=True)
+    out[f"ch6_fig6_12_W69kN_{_t(FIG6_11_TORQUE)}"] = ThesisCase(
+        train_scenario(FIG6_11_TORQUE, 3, passenger_wheel_load=WHEEL_LOADS[1],
+                       locomotive_wheel_load=LOCOMOTIVE_WHEEL_LOAD),
+        "Fig. 6.12: the first coupler's peaks against the braking torque for empty (55 kN) and full (69 kN) "
+        "passenger cars, the locomotive at 75 kN, 3 cars, 70 m/s, dry (this: 69 kN)", "ch6.fig6_12",
+        vary=(torques,),
+        notes=(f"The passenger cars' wheel loads {values(WHEEL_LOADS, 1e-3).replace(',', ', ')} kN: "
+               f"train.cars.1.car_body_mass and train.cars.2.car_body_mass = {passenger.replace(',', ', ')} kg "
+               "(m_c = 4 W/g - 2 m_b - 4 m_w).", *quick))
+    t = 7.5e3
+    out[f"ch6_fig6_13_wet_{_t(t)}"] = ThesisCase(
+        train_scenario(t, 3, condition="wet"),
+        "Fig. 6.13: the first coupler's peaks against the braking torque, dry and wet, 3 cars, 70 m/s "
+        "(this: wet)", "ch6.fig6_13", vary=(("motion.braking_torque", values(WET_TORQUES)),),
+        notes=("Dry: adhesion.condition = \"dry\" on motion.braking_torque = "
+               f"{values(FIG_TORQUES).replace(',', ', ')}.", *quick))
+    t = 13.0e3
+    out[f"ch6_fig6_14_v90_{_t(t)}"] = ThesisCase(
+        train_scenario(t, 3, speed=90.0),
+        "Fig. 6.14: the first coupler's largest compression against the braking torque at 50, 70 and 90 m/s, "
+        "3 cars, dry", "ch6.fig6_14", vary=(("motion.initial_speed", values(SPEEDS)), torques), notes=quick)
+    braked = "; ".join(f"{k}: {v!r}" for k, v in BRAKE_CASES.items()).replace("'", '"')
+    out[f"ch6_fig6_15_locomotive_only_{_t(t)}"] = ThesisCase(
+        train_scenario(t, 3, braked_cars=BRAKE_CASES["locomotive only"]),
+        "Fig. 6.15: the first coupler's peaks against the braking torque with every car braked (Case 1) and "
+        "with the passenger cars' brakes failed (Case 2), 3 cars, 70 m/s, dry (this: Case 2)", "ch6.fig6_15",
+        vary=(torques,),
+        notes=(f"motion.braked_cars: {braked.replace('(', '[').replace(')', ']').replace(',]', ']')}.", *quick))
     return out
