@@ -51,7 +51,8 @@ def parser() -> argparse.ArgumentParser:
                    "available)")
     e.add_argument("--quick", action="store_true", help="coarser grids of cases, same figures")
     e.add_argument("--workers", type=int, default=None, help="parallel runs (default: every core)")
-    e.add_argument("--out", required=True, help="folder for index.html and the figures' PNG files")
+    e.add_argument("--out", required=True, help="folder for index.html, the figures' PNG files and the runs "
+                   "(cases/, one folder per run: the same command again resumes, finished runs are reused)")
     return p
 
 
@@ -90,7 +91,7 @@ def _cmd_reproduce(args: argparse.Namespace) -> int:
         print(f"  chapter {ch.chapter}  {ch.wall_time_s:7.1f} s  figures {sum(f.error is None for f in ch.figures)}"
               f"/{len(ch.figures)}  table cells {ch.passed}/{checks} pass"
               + (f"  {ch.problems} problem(s)" if ch.problems else ""))
-    print(f"  written to {outcome.index}")
+    print(f"  written to {outcome.index} (the runs in {Path(args.out) / report.CASES_DIR})")
     if outcome.problems:
         print(f"railmem: {outcome.problems} study, figure or table could not be made; see {outcome.index}",
               file=sys.stderr)

@@ -51,6 +51,8 @@ __all__ = ["CHAPTERS", "write_report", "reproduce", "chapter_status", "available
 
 #: the thesis's chapters with tables and figures
 CHAPTERS = (3, 4, 5, 6)
+#: sub-folder of the output folder holding the studies' case folders
+CASES_DIR = "cases"
 DPI = 110
 
 
@@ -250,22 +252,29 @@ def reproduce(chapters: Iterable[int], out_dir: str | os.PathLike, *, quick: boo
               workers: int | None = None, progress: Callable[[str], None] | None = None) -> ReproduceOutcome:
     """Run ``railmem.studies.chN.reproduce(quick, workers)`` for each chapter, then :func:`write_report`.
 
+    The studies' runs are cases of the sweep machinery kept in ``out_dir/cases/`` (one folder per case,
+    :mod:`railmem.studies._runner`): a reproduce stopped part-way, even killed, and started again on the same
+    ``out_dir`` reads the finished cases back instead of running them again.
+
     A study that raises is reported as failed; the other chapters still run. ``progress(message)`` is called
     when a chapter starts and ends.
     """
+    from ..studies._runner import cases_folder
+
     say = progress or (lambda _msg: None)
     results: dict[int, Any] = {}
     errors: dict[int, str] = {}
     wall: dict[int, float] = {}
-    for n in chapters:
-        say(f"chapter {n}: running{' (quick)' if quick else ''}")
-        t0 = time.perf_counter()
-        try:
-            study = importlib.import_module(f"railmem.studies.ch{n}")
-            results[n] = study.reproduce(quick=quick, workers=workers)
-        except Exception as err:
-            errors[n] = "".join(traceback.format_exception(err)[-6:])
-        wall[n] = time.perf_counter() - t0
-        say(f"chapter {n}: {'failed' if n in errors else 'done'} in {wall[n]:.1f} s")
+    with cases_folder(Path(out_dir) / CASES_DIR):
+        for n in chapters:
+            say(f"chapter {n}: running{' (quick)' if quick else ''}")
+            t0 = time.perf_counter()
+            try:
+                study = importlib.import_module(f"railmem.studies.ch{n}")
+                results[n] = study.reproduce(quick=quick, workers=workers)
+            except Exception as err:
+                errors[n] = "".join(traceback.format_exception(err)[-6:])
+            wall[n] = time.perf_counter() - t0
+            say(f"chapter {n}: {'failed' if n in errors else 'done'} in {wall[n]:.1f} s")
     index, outs = _write(results, out_dir, quick, wall_times=wall, errors=errors, workers=workers)
     return ReproduceOutcome(index=index, wall_times=wall, chapters=outs)

@@ -10,9 +10,11 @@ from typing import Any
 
 import numpy as np
 
+from ..solver.history import Status
 from .result import Fields, Result
 
-__all__ = ["write_result", "atomic_write_text", "atomic_write_bytes", "atomic_write_dataset", "atomic_write_fields"]
+__all__ = ["write_result", "read_result", "read_fields", "atomic_write_text", "atomic_write_bytes",
+           "atomic_write_dataset", "atomic_write_fields"]
 
 #: compression of the data variables (coordinates are stored plain), as xarray's encoding {"zlib", "complevel"}
 COMPRESSION = {"zlib": True, "complevel": 4, "shuffle": True}
@@ -121,6 +123,44 @@ def summary_json(summary: dict[str, Any]) -> str:
 def write_result(result: Result, out: str | Path) -> Path:
     """Write ``out/result.nc`` and ``out/summary.json`` (each atomically); returns the folder."""
     out = Path(out)
-    atomic_write_fields(out / "result.nc", result.fields)
+    fields = result.fields if result.fields is not None else Fields.from_xarray(result.dataset)
+    atomic_write_fields(out / "result.nc", fields)
     atomic_write_text(out / "summary.json", summary_json(result.summary))
     return out
+
+
+def read_fields(path: str | Path) -> Fields:
+    """The :class:`Fields` of a ``result.nc`` (as :func:`atomic_write_fields` or xarray writes it), every array
+    read into memory and the file closed, without importing xarray: the data variables and coordinates in the
+    file's order (a coordinate is a variable named as its dimension, or one that a ``coordinates`` attribute
+    lists), their attributes but the encoding ones (``_FillValue``, ``coordinates``), the global attributes."""
+    import netCDF4
+
+    with netCDF4.Dataset(path, "r") as nc:
+        nc.set_auto_mask(False)  # NaN stays NaN (the fill value), as xarray decodes it
+        named = set()
+        for v in [nc, *nc.variables.values()]:
+            if "coordinates" in v.ncattrs():
+                named.update(v.getncattr("coordinates").split())
+        variables, coords = {}, {}
+        for name, v in nc.variables.items():
+            data = v[...] if v.size else np.zeros(v.shape, dtype=v.dtype if v.dtype is not str else object)
+            data = np.asarray(data)
+            if data.dtype.kind == "O":
+                data = data.astype(str)
+            attrs = {k: v.getncattr(k) for k in v.ncattrs() if k not in ("_FillValue", "coordinates")}
+            target = coords if (v.dimensions == (name,) or name in named) else variables
+            target[name] = (tuple(v.dimensions), data, attrs)
+        attrs = {k: nc.getncattr(k) for k in nc.ncattrs() if k != "coordinates"}
+    return Fields(variables, coords, attrs)
+
+
+def read_result(folder: str | Path) -> Result:
+    """The :class:`Result` in ``folder`` (``result.nc`` and ``summary.json``, as :func:`write_result` or a sweep
+    case writes them), read into memory and the file closed (:func:`read_fields`): ``result.dataset`` is then
+    built from its fields as for a run in this process. The scenario text is the file's own record of it."""
+    folder = Path(folder)
+    summary = json.loads((folder / "summary.json").read_text(encoding="utf-8"))
+    fields = read_fields(folder / "result.nc")
+    return Result(fields=fields, summary=summary, status=Status(summary["status"]),
+                  scenario_toml=str(fields.attrs.get("scenario", "")))

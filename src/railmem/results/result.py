@@ -51,13 +51,31 @@ class Fields:
         ds.attrs.update(self.attrs)
         return ds
 
+    @classmethod
+    def from_xarray(cls, ds) -> Fields:
+        """The Fields of an ``xarray.Dataset`` (as :meth:`to_xarray` makes or ``result.nc`` holds): data
+        variables, then coordinates, each with its dimensions, values and attributes. Strings read back from
+        NetCDF (object arrays) become fixed-width string arrays again."""
+
+        def item(v):
+            a = np.asarray(v.values)
+            return tuple(v.dims), (a.astype(str) if a.dtype.kind == "O" else a), dict(v.attrs)
+
+        return cls({k: item(v) for k, v in ds.data_vars.items()}, {k: item(v) for k, v in ds.coords.items()},
+                   dict(ds.attrs))
+
 
 @dataclass(eq=False)
 class Result:
     """What ``railmem.run`` returns: ``dataset`` (histories, an ``xarray.Dataset`` built on first use),
-    ``summary`` (metrics), ``status``; ``fields`` holds the same arrays without xarray."""
+    ``summary`` (metrics), ``status``; ``fields`` holds the same arrays without xarray.
 
-    fields: Fields
+    A result read back from a folder (:meth:`from_folder`) holds its arrays in memory, as a run's. ``fields`` may
+    be None for a Result made from a Dataset alone (``Result(None, summary, status, toml, _dataset=ds)``):
+    ``dataset`` and :func:`~railmem.results.io.write_result` work on it.
+    """
+
+    fields: Fields | None
     summary: dict[str, Any]
     status: Status
     scenario_toml: str
@@ -67,8 +85,18 @@ class Result:
     def dataset(self):
         """The histories as an ``xarray.Dataset`` (dimensions time, car, wheel, coupler, snapshot, r, ...)."""
         if self._dataset is None:
+            if self.fields is None:
+                raise ValueError("this Result has neither fields nor a dataset")
             self._dataset = self.fields.to_xarray()
         return self._dataset
+
+    @classmethod
+    def from_folder(cls, folder) -> Result:
+        """The result written to ``folder`` (``result.nc``, ``summary.json``) by ``railmem run`` or a sweep case,
+        read into memory (the file is closed): :func:`railmem.results.io.read_result`."""
+        from .io import read_result
+
+        return read_result(folder)
 
     @property
     def plot(self):

@@ -16,6 +16,9 @@ Cases run on Dask: a ``distributed.LocalCluster`` of single-threaded worker proc
 existing scheduler (``tcp://host:port``) whose workers see ``DIR`` at the same path. A case that raises
 inside its worker is recorded with status ``"error"`` (its traceback in ``DIR/<id>/error.txt``) and the
 sweep goes on; it is run again by the next sweep. ``DIR/sweep.csv`` tables every case.
+
+The thesis studies run their scenarios through the same case folders and worker function
+(:func:`railmem.studies._runner.run_many`).
 """
 
 from __future__ import annotations
@@ -229,7 +232,8 @@ def _lock(out: Path) -> Iterator[None]:
         except OSError:
             f.seek(0)
             pid = f.read().strip() or "?"
-            raise ScenarioError(f"--out {out}: another railmem sweep (pid {pid}) is working in this folder") from None
+            raise ScenarioError(f"--out {out}: another railmem sweep or study (pid {pid}) is working in this "
+                                "folder") from None
         f.seek(0)
         f.truncate()
         f.write(f"{os.getpid()}\n")
