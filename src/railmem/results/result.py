@@ -15,7 +15,7 @@ import numpy as np
 
 from ..solver.history import History, Status
 
-__all__ = ["Result", "Fields", "to_fields", "to_dataset"]
+__all__ = ["Result", "Fields", "to_fields"]
 
 
 @dataclass(eq=False)
@@ -150,8 +150,3 @@ def to_fields(h: History, *, wheel_car: np.ndarray, wheel_position: np.ndarray, 
     }
     return Fields(data, coords, {"scenario": scenario_toml, "railmem_version": version,
                                  "status": h.status.value, "method": h.method})
-
-
-def to_dataset(h: History, **kw):
-    """:func:`to_fields` as an ``xarray.Dataset``."""
-    return to_fields(h, **kw).to_xarray()
